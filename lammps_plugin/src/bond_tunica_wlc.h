@@ -1,0 +1,50 @@
+/* bond_style tunica/wlc: static wormlike-chain attraction between the cells that touch in the
+   reference configuration, anisotropic by the reference bond orientation. */
+
+#ifndef LMP_BOND_TUNICA_WLC_H
+#define LMP_BOND_TUNICA_WLC_H
+
+#include "bond.h"
+#include "tunica_frame.h"
+
+namespace LAMMPS_NS {
+
+class BondTunicaWLC : public Bond {
+ public:
+  BondTunicaWLC(class LAMMPS *);
+  ~BondTunicaWLC() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double equilibrium_distance(int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  double single(int, double, int, int, double &) override;
+
+  // statistics of the last compute() on this rank, reduced by compute tunica/wlc
+  double nbeyond_local;    // bonds past the continuation threshold zcont
+  double zmax_local;    // largest z = x / lmax
+
+  double zcont, zerror;
+
+ protected:
+  double *kbt_c, *kbt_x, *lmax_c, *lmax_x;
+  int *aniso;
+  int any_aniso;
+  int xref_index;
+  int check_start;    // check every bond against lmax in the first compute() of a run
+  Tunica::Frame frame;
+
+  void allocate();
+  template <bool ANISO, int EVMODE> void eval();
+  inline double weight(int i1, int i2, int type) const;
+  void check_length(int i1, int i2, int type, double r, double lmax, double radsum) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

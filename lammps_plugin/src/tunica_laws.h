@@ -1,0 +1,185 @@
+/* Force laws of the tunica media cell model (Melnikova et al. 2017), one small stateless
+   function each, shared by the pair style, the bond style, single() and the C test API.
+
+   Convention (MODEL.md): F > 0 is repulsive, F = -dU/dx = dU/dd, with x the centre distance,
+   d = Ri + Rj - x the indentation, Rt = Ri Rj / (Ri + Rj), a = sqrt(Rt d).
+   Every function returns the force and, when ENERGY is true, the energy; units are whatever the
+   caller uses consistently (the decks use LAMMPS units micro). */
+
+#ifndef TUNICA_LAWS_H
+#define TUNICA_LAWS_H
+
+#include <cmath>
+
+namespace TunicaLaws {
+
+constexpr double PI = 3.14159265358979323846;
+
+struct ForceEnergy {
+  double f = 0.0;       // force along the centre line, > 0 repulsive
+  double u = 0.0;       // energy
+  bool beyond = false;  // true when a guard or continuation branch was used
+};
+
+// ---------------------------------------------------------------- repulsion, d > 0 only
+
+// Linear elastic Hertz: F = (4/3) E sqrt(Rt) d^(3/2) = (4/3) E a d.
+template <bool ENERGY> inline ForceEnergy hertz(double d, double rt, double e)
+{
+  ForceEnergy r;
+  if (d <= 0.0) return r;
+  const double a = std::sqrt(rt * d);
+  r.f = (4.0 / 3.0) * e * a * d;
+  if (ENERGY) r.u = (8.0 / 15.0) * e * a * d * d;
+  return r;
+}
+
+// Neo-Hookean Hertz, Taylor form (paper 2.3), t = a / (pi Rt).
+template <bool ENERGY> inline ForceEnergy neohookean_taylor(double d, double rt, double c)
+{
+  ForceEnergy r;
+  if (d <= 0.0) return r;
+  const double a = std::sqrt(rt * d);
+  const double t = a / (PI * rt);
+  const double a3 = a * a * a;
+  r.f = 8.0 * a3 * c / rt * (1.0 + t * (4.0 / 3.0 + t * (64.0 / 27.0 + t * (320.0 / 81.0))));
+  if (ENERGY)
+    r.u = 16.0 * c / (rt * rt) * a3 * a * a *
+        (1.0 / 5.0 + t * (2.0 / 9.0 + t * (64.0 / 189.0 + t * (40.0 / 81.0))));
+  return r;
+}
+
+// g(t) = int_0^t s^4 [1 + 1/(1-s) + 1/(1-s)^2] ds, the dimensionless exact neo-Hookean energy.
+// Closed form g = t/(1-t) + 2t + t^2/2 - t^4/4 + t^5/5 + 3 log(1-t); its terms cancel to
+// O(t^5) at small t, so below t = 0.4 the power series 3 t^5/5 + sum_{n>=1} (n+2) t^(n+5)/(n+5)
+// is used instead (relative error of either below 1e-13 on its side of the switch).
+inline double neohookean_g(double t)
+{
+  if (t < 0.4) {
+    const double t5 = t * t * t * t * t;
+    double sum = 0.6, tn = 1.0;
+    for (int n = 1; n < 60; ++n) {
+      tn *= t;
+      const double term = (n + 2) * tn / (n + 5);
+      sum += term;
+      if (term < 1e-17 * sum) break;
+    }
+    return t5 * sum;
+  }
+  const double t2 = t * t;
+  return t / (1.0 - t) + 2.0 * t + 0.5 * t2 - 0.25 * t2 * t2 + 0.2 * t2 * t2 * t +
+      3.0 * std::log1p(-t);
+}
+
+// Neo-Hookean Hertz, exact (paper 2.1). With b = 3 pi Rt / 4 and t = a / b the force is
+// F = (8 C a^3 / (3 Rt)) [1 + 1/(1-t) + 1/(1-t)^2], which has a pole at t = 1. Beyond
+// t = tguard (reachable only for strongly unequal radii) the force continues linearly in d
+// with the slope it has at tguard (C1), and the energy follows.
+template <bool ENERGY>
+inline ForceEnergy neohookean(double d, double rt, double c, double tguard)
+{
+  ForceEnergy r;
+  if (d <= 0.0) return r;
+  const double b = 0.75 * PI * rt;
+  const double k = 8.0 * c / (3.0 * rt);
+  const double t = std::sqrt(rt * d) / b;
+  const double tt = (t <= tguard) ? t : tguard;
+  const double w = 1.0 - tt;
+  const double h = 1.0 + 1.0 / w + 1.0 / (w * w);
+  const double a = tt * b;
+  const double fa = k * a * a * a * h;
+  const double ua = ENERGY ? 16.0 * c * b * b * b * b * b / (3.0 * rt * rt) * neohookean_g(tt) : 0.0;
+  if (t <= tguard) {
+    r.f = fa;
+    r.u = ua;
+    return r;
+  }
+  // slope dF/dd at the guard: dF/da * da/dd, da/dd = Rt / (2a)
+  const double dh = 1.0 / (w * w) + 2.0 / (w * w * w);
+  const double dfda = k * (3.0 * a * a * h + a * a * a * dh / b);
+  const double slope = dfda * rt / (2.0 * a);
+  const double dd = d - a * a / rt;
+  r.f = fa + slope * dd;
+  if (ENERGY) r.u = ua + fa * dd + 0.5 * slope * dd * dd;
+  r.beyond = true;
+  return r;
+}
+
+// Power-law repulsion (paper 2.4), F = k2 / x^2 inside the cutoff xc, energy shifted to zero
+// there (the force steps from k2 / xc^2 to 0 at xc).
+template <bool ENERGY> inline ForceEnergy power_law(double x, double xc, double k2)
+{
+  ForceEnergy r;
+  if (x >= xc) return r;
+  r.f = k2 / (x * x);
+  if (ENERGY) r.u = k2 / x - k2 / xc;
+  return r;
+}
+
+// ---------------------------------------------------------------- attraction
+
+// Raw wormlike-chain energy kBT (3z^2 - 2z^3) / (1 - z), z < 1. Non-negative and increasing.
+inline double wlc_energy_raw(double z, double kbt)
+{
+  return kbt * z * z * (3.0 - 2.0 * z) / (1.0 - z);
+}
+
+// Wormlike chain (paper 2.5), z = x / lmax:
+// F = -(kBT / lmax) [6z + (3z^2 - 2z^3) / (1-z)^2] (attractive), U = kBT (3z^2 - 2z^3)/(1-z).
+// Past z = zcont the force continues linearly in x with its slope at zcont (C1), so a trial
+// step beyond lmax gives a large but finite restoring force and a growing energy.
+template <bool ENERGY>
+inline ForceEnergy wlc(double x, double lmax, double kbt, double zcont)
+{
+  ForceEnergy r;
+  const double z = x / lmax;
+  const double zz = (z <= zcont) ? z : zcont;
+  const double w = 1.0 - zz;
+  const double fz = -(kbt / lmax) * (6.0 * zz + zz * zz * (3.0 - 2.0 * zz) / (w * w));
+  if (z <= zcont) {
+    r.f = fz;
+    if (ENERGY) r.u = wlc_energy_raw(zz, kbt);
+    return r;
+  }
+  const double slope =
+      -(kbt / (lmax * lmax)) * (6.0 + zz * (6.0 - 6.0 * zz + 2.0 * zz * zz) / (w * w * w));
+  const double dx = x - zz * lmax;
+  r.f = fz + slope * dx;
+  if (ENERGY) r.u = wlc_energy_raw(zz, kbt) - (fz * dx + 0.5 * slope * dx * dx);
+  r.beyond = true;
+  return r;
+}
+
+// ---------------------------------------------------------------- adhesive contact
+
+// JKR critical indentation (negative) and pull-off force of the polynomial JKR form.
+inline double jkr_dcr(double rt, double e, double gamma)
+{
+  return -std::cbrt(3.0 * gamma * gamma * PI * PI * rt / (64.0 * e * e));
+}
+inline double jkr_fcr(double rt, double gamma) { return 3.0 * gamma * PI * rt; }
+
+// JKR, polynomial form of paper (2.8), valid while the pair is in contact (d >= d_cr):
+// F = -F_cr [1 - 0.12 (1 - d/d_cr)^(5/3)], U = -F_cr [d - d_cr + 0.045 d_cr (1 - d/d_cr)^(8/3)]
+// (U = 0 at separation, d = d_cr).
+template <bool ENERGY> inline ForceEnergy jkr(double d, double rt, double e, double gamma)
+{
+  ForceEnergy r;
+  const double dcr = jkr_dcr(rt, e, gamma);
+  const double fcr = jkr_fcr(rt, gamma);
+  const double s = 1.0 - d / dcr;    // >= 0 in contact
+  if (s < 0.0) return r;
+  const double s53 = std::cbrt(s * s * s * s * s);
+  r.f = -fcr * (1.0 - 0.12 * s53);
+  if (ENERGY) r.u = -fcr * (d - dcr + 0.045 * dcr * s53 * s);
+  return r;
+}
+
+// ---------------------------------------------------------------- anisotropy
+
+// p = p_x + (p_c - p_x) |cos alpha|
+inline double interpolate(double pc, double px, double wcirc) { return px + (pc - px) * wcirc; }
+
+}    // namespace TunicaLaws
+
+#endif
