@@ -1,0 +1,154 @@
+"""MPI domain decomposition, newton on/off, periodic images, restart and write_data round trips:
+all must reproduce the serial energies and forces of the same perturbed lattice (1e-10)."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tunica import lattice
+
+MODEL = """
+special_bonds lj/coul 1 1 1
+pair_style tunica neohookean
+pair_coeff * * 23.35 0.24
+bond_style tunica/wlc
+bond_coeff 1 8.93e4 1.64e3 1.27 1.10
+"""
+
+DECK = """
+units micro
+atom_style bpm/sphere
+boundary {boundary}
+newton {newton}
+processors {grid}
+fix Reference all property/atom d2_xref 3 i_layer ghost yes
+read_data {data} fix Reference NULL Reference
+{model}
+neighbor 10.0 bin
+displace_atoms all random 3.0 3.0 3.0 8765 units box
+{shift}
+{before}
+thermo_style custom step pe evdwl ebond press pxx pyy pzz pxy pxz pyz
+thermo_modify format float %.17g
+run 0 post no
+print "$(pe:%.17g) $(evdwl:%.17g) $(ebond:%.17g) $(pxx:%.17g) $(pyy:%.17g) $(pzz:%.17g) $(pxy:%.17g)" file {out}.thermo
+write_dump all custom {out}.dump id fx fy fz modify sort id format float %.17g
+{after}
+"""
+
+
+def lmp_command(nprocs: int) -> list[str]:
+    lmp = shutil.which("lmp")
+    assert lmp, "lmp (from the lammps wheel) must be on PATH"
+    return ["mpiexec", "-n", str(nprocs), lmp] if nprocs > 1 else [lmp]
+
+
+def run_deck(tmp: Path, name: str, nprocs: int = 1, **kw) -> tuple[np.ndarray, np.ndarray]:
+    opts = dict(boundary="f f f", newton="on", grid="* * *", data=tmp / "strip.data",
+                model=MODEL, shift="", before="", after="", out=tmp / name)
+    opts.update(kw)
+    deck = tmp / f"{name}.in"
+    deck.write_text(DECK.format(**opts))
+    proc = subprocess.run(lmp_command(nprocs) + ["-in", str(deck), "-log", "none", "-nocite"],
+                          capture_output=True, text=True, cwd=tmp, timeout=300)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    thermo = np.array((tmp / f"{name}.thermo").read_text().split(), float)
+    dump = np.loadtxt(tmp / f"{name}.dump", skiprows=9)
+    return thermo, dump
+
+
+@pytest.fixture(scope="module")
+def strip(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("parallel")
+    lat = lattice.hcp_strip(length=2000.0, width=1200.0, thickness=320.0)
+    assert 2000 < lat.n_atoms < 5000
+    lattice.write_data(lat, tmp / "strip.data")
+    serial = run_deck(tmp, "serial")
+    return tmp, serial
+
+
+def assert_same(a, b):
+    (ta, da), (tb, db) = a, b
+    np.testing.assert_array_equal(da[:, 0], db[:, 0])
+    scale = np.abs(da[:, 1:]).max()
+    np.testing.assert_allclose(db[:, 1:], da[:, 1:], rtol=1e-10, atol=1e-10 * scale)
+    np.testing.assert_allclose(tb, ta, rtol=1e-10, atol=1e-10 * np.abs(ta).max())
+
+
+@pytest.mark.mpi
+@pytest.mark.parametrize("grid", ["2 1 1", "1 2 1", "1 1 2"])
+def test_mpi_matches_serial(strip, grid):
+    tmp, serial = strip
+    assert_same(serial, run_deck(tmp, f"mpi{grid.replace(' ', '')}", nprocs=2, grid=grid))
+
+
+@pytest.mark.parametrize("nprocs", [1, pytest.param(2, marks=pytest.mark.mpi)])
+def test_newton_off_matches(strip, nprocs):
+    tmp, serial = strip
+    assert_same(serial, run_deck(tmp, f"newtonoff{nprocs}", nprocs=nprocs, newton="off"))
+
+
+@pytest.mark.parametrize("nprocs", [1, pytest.param(2, marks=pytest.mark.mpi)])
+def test_periodic_images(strip, nprocs):
+    """The sample shifted so it straddles periodic boundaries in x and y: ghost atoms carry
+    their owner's reference position, and anisotropy must not notice the wrap."""
+    tmp, serial = strip
+    shifted = run_deck(tmp, f"periodic{nprocs}", nprocs=nprocs, boundary="p p f",
+                       shift="displace_atoms all move 2500.0 1600.0 0.0 units box")
+    assert_same(serial, shifted)
+
+
+def test_restart_round_trip(strip):
+    tmp, serial = strip
+    run_deck(tmp, "torestart", after=f"write_restart {tmp / 'state.restart'}")
+    deck = f"""
+read_restart {tmp / 'state.restart'}
+fix Reference all property/atom d2_xref 3 i_layer ghost yes
+neighbor 10.0 bin
+run 0 post no
+print "$(pe:%.17g) $(evdwl:%.17g) $(ebond:%.17g) $(pxx:%.17g) $(pyy:%.17g) $(pzz:%.17g) $(pxy:%.17g)" file {tmp / 'restarted.thermo'}
+write_dump all custom {tmp / 'restarted.dump'} id fx fy fz modify sort id format float %.17g
+"""
+    (tmp / "restarted.in").write_text(deck)
+    proc = subprocess.run(lmp_command(1) + ["-in", "restarted.in", "-log", "none"],
+                          capture_output=True, text=True, cwd=tmp, timeout=300)
+    assert proc.returncode == 0, proc.stdout[-3000:]
+    restarted = (np.array((tmp / "restarted.thermo").read_text().split(), float),
+                 np.loadtxt(tmp / "restarted.dump", skiprows=9))
+    assert_same(serial, restarted)
+
+
+def test_write_data_round_trip(strip):
+    """write_data keeps positions, Reference section and coefficients: re-reading it without
+    any pair_coeff/bond_coeff command reproduces energies and forces."""
+    tmp, serial = strip
+    run_deck(tmp, "todata", after=f"write_data {tmp / 'state.data'}")
+    text = (tmp / "state.data").read_text()
+    assert "Reference" in text and "Pair Coeffs # tunica" in text and "Bond Coeffs" in text
+    deck = f"""
+units micro
+atom_style bpm/sphere
+boundary f f f
+fix Reference all property/atom d2_xref 3 i_layer ghost yes
+special_bonds lj/coul 1 1 1
+pair_style tunica neohookean
+bond_style tunica/wlc
+read_data {tmp / 'state.data'} fix Reference NULL Reference
+neighbor 10.0 bin
+run 0 post no
+print "$(pe:%.17g) $(evdwl:%.17g) $(ebond:%.17g) $(pxx:%.17g) $(pyy:%.17g) $(pzz:%.17g) $(pxy:%.17g)" file {tmp / 'reread.thermo'}
+write_dump all custom {tmp / 'reread.dump'} id fx fy fz modify sort id format float %.17g
+"""
+    (tmp / "reread.in").write_text(deck)
+    proc = subprocess.run(lmp_command(1) + ["-in", "reread.in", "-log", "none"],
+                          capture_output=True, text=True, cwd=tmp, timeout=300)
+    assert proc.returncode == 0, proc.stdout[-3000:]
+    reread = (np.array((tmp / "reread.thermo").read_text().split(), float),
+              np.loadtxt(tmp / "reread.dump", skiprows=9))
+    assert_same(serial, reread)
