@@ -63,11 +63,11 @@ def setup_cells(lmp, positions, radii, bonds=(), reference=None, box=None, bound
         lmp.command(c)
     for k in range(n):
         x, y, z = positions[k]
-        lmp.command(f"create_atoms {types[k]} single {x!r} {y!r} {z!r} units box")
+        lmp.command(f"create_atoms {types[k]} single {float(x)!r} {float(y)!r} {float(z)!r} units box")
     for k in range(n):
         xr, yr, zr = reference[k]
-        lmp.command(f"set atom {k + 1} diameter {2 * radii[k]!r} density 1.0 "
-                    f"d2_xref[1] {xr!r} d2_xref[2] {yr!r} d2_xref[3] {zr!r}")
+        lmp.command(f"set atom {k + 1} diameter {float(2 * radii[k])!r} density 1.0 "
+                    f"d2_xref[1] {float(xr)!r} d2_xref[2] {float(yr)!r} d2_xref[3] {float(zr)!r}")
     for i, j in bonds:
         lmp.command(f"create_bonds single/bond 1 {i + 1} {j + 1} special no")
     if len(bonds):

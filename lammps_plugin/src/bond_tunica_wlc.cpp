@@ -312,6 +312,11 @@ void BondTunicaWLC::write_data(FILE *fp)
 
 double BondTunicaWLC::single(int type, double rsq, int i, int j, double &fforce)
 {
+  // bond_write calls single(type, rsq, 0, 0, ...) (or with the atom types it is given)
+  if (std::max(i, j) >= atom->nlocal + atom->nghost)
+    error->one(FLERR, "bond tunica/wlc: single() needs the radii of atoms {} and {}, but only {} "
+                      "atoms are present (bond_write uses the first atom)", i, j,
+               atom->nlocal + atom->nghost);
   const double r = std::sqrt(rsq);
   const double radsum = atom->radius[i] + atom->radius[j];
   const double wcirc = (xref_index >= 0) ? weight(i, j, type) : 0.0;

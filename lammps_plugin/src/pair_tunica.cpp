@@ -501,6 +501,11 @@ void PairTunica::write_data_all(FILE *fp)
 double PairTunica::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
                           double /*factor_lj*/, double &fforce)
 {
+  // pair_write calls single(0, 1, ...): it needs two atoms whose radii it can use
+  if (std::max(i, j) >= atom->nlocal + atom->nghost)
+    error->one(FLERR, "pair tunica: single() needs the radii of atoms {} and {}, but only {} "
+                      "atoms are present (pair_write uses the first two atoms)", i, j,
+               atom->nlocal + atom->nghost);
   const Coeff &c = coeffs[itype][jtype];
   const double radi = atom->radius[i], radj = atom->radius[j];
   double wcirc = 0.0;

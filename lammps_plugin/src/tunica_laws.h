@@ -106,13 +106,23 @@ inline ForceEnergy neohookean(double d, double rt, double c, double tguard)
 }
 
 // Power-law repulsion (paper 2.4), F = k2 / x^2 inside the cutoff xc, energy shifted to zero
-// there (the force steps from k2 / xc^2 to 0 at xc).
+// there (the force steps from k2 / xc^2 to 0 at xc). Below x = POW_GUARD xc, where cells
+// nearly coincide, the force continues linearly (C1) so that it stays finite at x = 0.
+constexpr double POW_GUARD = 0.05;
 template <bool ENERGY> inline ForceEnergy power_law(double x, double xc, double k2)
 {
   ForceEnergy r;
   if (x >= xc) return r;
-  r.f = k2 / (x * x);
-  if (ENERGY) r.u = k2 / x - k2 / xc;
+  const double xg = POW_GUARD * xc;
+  const double xx = (x >= xg) ? x : xg;
+  r.f = k2 / (xx * xx);
+  if (ENERGY) r.u = k2 / xx - k2 / xc;
+  if (x >= xg) return r;
+  const double slope = -2.0 * k2 / (xx * xx * xx);    // dF/dx
+  const double dx = x - xx;
+  if (ENERGY) r.u -= r.f * dx + 0.5 * slope * dx * dx;
+  r.f += slope * dx;
+  r.beyond = true;
   return r;
 }
 
