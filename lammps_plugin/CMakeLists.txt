@@ -29,7 +29,7 @@ message(STATUS "LAMMPS wheel: ${LAMMPS_PYDIR}; MPICH: ${MPICH_PREFIX}")
 
 add_library(tunicaplugin MODULE
   src/tunica_plugin.cpp src/pair_tunica.cpp src/bond_tunica_wlc.cpp
-  src/compute_tunica_wlc.cpp src/tunica_frame.cpp)
+  src/compute_tunica_wlc.cpp src/fix_tunica_contacts.cpp src/tunica_frame.cpp)
 # LAMMPS loads only files named *plugin.so from LAMMPS_PLUGIN_PATH
 set_target_properties(tunicaplugin PROPERTIES PREFIX "" SUFFIX ".so")
 target_include_directories(tunicaplugin PRIVATE

@@ -169,7 +169,9 @@ void BondTunicaWLC::settings(int narg, char **arg)
 {
   zcont = 0.95;
   zerror = 0.0;
-  frame = Tunica::Frame();
+  // a new frame, but the reference box stays the one recorded at the first run: redefining
+  // the style after the box deformed must not change reference orientations
+  frame = Tunica::Frame().with_reference_box_of(frame);
   int iarg = 0;
   while (iarg < narg) {
     const std::string key = arg[iarg];

@@ -1,5 +1,7 @@
 #include "pair_tunica.h"
 
+#include "fix_tunica_contacts.h"
+
 #include "tunica_laws.h"
 
 #include "atom.h"
@@ -7,6 +9,7 @@
 #include "error.h"
 #include "force.h"
 #include "memory.h"
+#include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "utils.h"
@@ -35,11 +38,14 @@ PairTunica::PairTunica(LAMMPS *lmp) : Pair(lmp)
   maxrad = nullptr;
   xref_index = -1;
   any_aniso = 0;
-  // thermo access via compute pair: [1] pairs in repulsive contact, [2] pairs on a guard or
-  // continuation branch (neo-Hookean pole guard, wlc past zcont)
-  nextra = 2;
+  contacts = nullptr;
+  nbroken = 0.0;
+  // thermo access via compute pair: [1] pairs in contact, [2] pairs on a guard or
+  // continuation branch (neo-Hookean pole guard, wlc past zcont, pow near x = 0),
+  // [3] JKR contacts that separated since the pair style was defined (cumulative)
+  nextra = 3;
   pvector = new double[nextra];
-  pvector[0] = pvector[1] = 0.0;
+  pvector[0] = pvector[1] = pvector[2] = 0.0;
 }
 
 PairTunica::~PairTunica()
@@ -74,8 +80,8 @@ void PairTunica::allocate()
 
 template <int MODEL, bool WLC, bool ENERGY>
 inline void PairTunica::pair_force(const Coeff &c, double r, double radi, double radj,
-                                   double wcirc, double &fmag, double &energy, int &ncontact,
-                                   int &nbeyond) const
+                                   double wcirc, bool contact, double &fmag, double &energy,
+                                   int &ncontact, int &nbeyond) const
 {
   const double radsum = radi + radj;
   fmag = 0.0;
@@ -84,6 +90,16 @@ inline void PairTunica::pair_force(const Coeff &c, double r, double radi, double
     const double xc = c.cut_ratio * radsum;
     if (r < xc) {
       const ForceEnergy fe = power_law<ENERGY>(r, xc, interpolate(c.rep_c, c.rep_x, wcirc));
+      fmag = fe.f;
+      energy = fe.u;
+      ++ncontact;
+      if (fe.beyond) ++nbeyond;
+    }
+  } else if (MODEL == JKR) {
+    if (contact) {
+      const double rt = radi * radj / radsum;
+      const ForceEnergy fe = jkr<ENERGY>(radsum - r, rt, interpolate(c.rep_c, c.rep_x, wcirc),
+                                         interpolate(c.gam_c, c.gam_x, wcirc));
       fmag = fe.f;
       energy = fe.u;
       ++ncontact;
@@ -97,7 +113,6 @@ inline void PairTunica::pair_force(const Coeff &c, double r, double radi, double
       if (MODEL == HERTZ) fe = hertz<ENERGY>(d, rt, p);
       if (MODEL == NEOHOOKEAN) fe = neohookean<ENERGY>(d, rt, p, tguard);
       if (MODEL == TAYLOR) fe = neohookean_taylor<ENERGY>(d, rt, p);
-      if (MODEL == JKR) fe = jkr<ENERGY>(d, rt, p, interpolate(c.gam_c, c.gam_x, wcirc));
       fmag = fe.f;
       energy = fe.u;
       ++ncontact;
@@ -170,7 +185,14 @@ template <int MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
   const int *const type = atom->type;
   double **xref = ANISO ? atom->darray[xref_index] : nullptr;
   const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
+  // JKR uses a newton-off list: both ranks of a pair that spans them evaluate it and update
+  // the contact state of their own atom identically, with no communication
+  const int newton_pair = (MODEL == JKR) ? 0 : force->newton_pair;
+  const tagint *const tag = atom->tag;
+  FixTunicaContacts *const state = contacts;
+  const bool first = (MODEL == JKR) && !state->initialized;
+  if (MODEL == JKR) state->begin_update(nlocal);
+  double nbroken_now = 0.0;
 
   const int inum = list->inum;
   const int *const ilist = list->ilist;
@@ -198,13 +220,30 @@ template <int MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
       const Coeff &c = ci[type[j]];
       const double radj = radius[j];
       const double range = c.range_ratio * (radi + radj);
-      if (rsq >= range * range) continue;
+      if (MODEL != JKR && rsq >= range * range) continue;
 
       const double r = std::sqrt(rsq);
       const double wcirc = (ANISO && c.aniso) ? frame.weight(xref[i], xref[j]) : 0.0;
-      double fmag, evdwl;
       const bool once = newton_pair || j < nlocal;
-      pair_force<MODEL, WLC, EVMODE == 2>(c, r, radi, radj, wcirc, fmag, evdwl,
+      bool contact = false;
+      if (MODEL == JKR) {
+        // hysteresis: a pair comes into contact at d >= 0 and separates at d < d_cr
+        const double radsum = radi + radj, d = radsum - r;
+        const bool was = first ? jkr_starts_in_contact(d, radsum) : state->in_contact(i, tag[j]);
+        if (was) {
+          const double rt = radi * radj / radsum;
+          contact = d >= jkr_dcr(rt, interpolate(c.rep_c, c.rep_x, wcirc),
+                                 interpolate(c.gam_c, c.gam_x, wcirc));
+          if (!contact) nbroken_now += once ? 1.0 : 0.5;
+        } else {
+          contact = d >= 0.0;
+        }
+        if (!contact) continue;
+        state->mark(i, tag[j]);
+        if (j < nlocal) state->mark(j, tag[i]);
+      }
+      double fmag, evdwl;
+      pair_force<MODEL, WLC, EVMODE == 2>(c, r, radi, radj, wcirc, contact, fmag, evdwl,
                                           once ? ncontact_local : ncontact_ghost,
                                           once ? nbeyond_local : nbeyond_ghost);
       // coincident centres have no direction: no force rather than inf * 0
@@ -224,8 +263,26 @@ template <int MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
     f[i][1] += fytmp;
     f[i][2] += fztmp;
   }
+  if (MODEL == JKR) state->end_update(nlocal);
+  nbroken += nbroken_now;
   pvector[0] = ncontact_local + 0.5 * ncontact_ghost;
   pvector[1] = nbeyond_local + 0.5 * nbeyond_ghost;
+  pvector[2] = nbroken;
+}
+
+// At the first evaluation, the pairs touching in the initial configuration are in contact;
+// the tolerance absorbs the rounding of lattice positions
+bool PairTunica::jkr_starts_in_contact(double d, double radsum) const
+{
+  return d >= -1e-9 * radsum;
+}
+
+// widest gap |d_cr| a contact between types i and j can sustain, for the cutoff
+double PairTunica::jkr_max_gap(int i, int j) const
+{
+  const Coeff &c = coeffs[i][j];
+  const double rt = maxrad[i] * maxrad[j] / (maxrad[i] + maxrad[j]);
+  return -jkr_dcr(rt, std::min(c.rep_c, c.rep_x), std::max(c.gam_c, c.gam_x));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -241,14 +298,12 @@ void PairTunica::settings(int narg, char **arg)
   if (newmodel < 0)
     error->all(FLERR, "pair_style tunica: unknown model '{}' (expected hertz, neohookean, "
                       "neohookean/taylor, pow or jkr)", arg[0]);
-  if (newmodel == JKR)
-    error->all(FLERR, "pair_style tunica jkr: the JKR contact hysteresis is not implemented yet "
-                      "(tracked by the issue 'JKR adhesive contact with hysteresis')");
-
   int newwlc = 0;
   zcont = 0.95;
   tguard = 0.9;
-  frame = Tunica::Frame();
+  // a new frame, but the reference box stays the one recorded at the first run: redefining
+  // the style after the box deformed must not change reference orientations
+  frame = Tunica::Frame().with_reference_box_of(frame);
   int iarg = 1;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -369,7 +424,7 @@ void PairTunica::init_style()
   if (!atom->radius_flag)
     error->all(FLERR, "pair tunica needs a per-atom radius: use an atom style with radius, "
                       "e.g. atom_style bpm/sphere");
-  if (atom->molecular != Atom::ATOMIC) {
+  if (atom->molecular != Atom::ATOMIC && atom->nbonds > 0) {
     const double *s = force->special_lj;
     if (s[1] != 1.0 || s[2] != 1.0 || s[3] != 1.0)
       error->all(FLERR, "pair tunica: bonded cells must repel too; use special_bonds lj/coul "
@@ -405,7 +460,18 @@ void PairTunica::init_style()
     Tunica::record_reference_box(lmp, frame);
   }
 
-  neighbor->add_request(this);
+  if (model == JKR) {
+    if (wlc_dynamic)
+      error->all(FLERR, "pair_style tunica jkr: 'wlc yes' is not available with the JKR model");
+    neighbor->add_request(this, NeighConst::REQ_NEWTON_OFF);
+    no_virial_fdotr_compute = 1;    // the list is newton off: virial from ev_tally
+    auto fix = modify->get_fix_by_id("TUNICA_CONTACTS");
+    if (!fix) fix = modify->add_fix("TUNICA_CONTACTS all TUNICA/CONTACTS");
+    contacts = dynamic_cast<FixTunicaContacts *>(fix);
+    if (!contacts) error->all(FLERR, "pair tunica jkr: fix ID TUNICA_CONTACTS is reserved");
+  } else {
+    neighbor->add_request(this);
+  }
 }
 
 double PairTunica::init_one(int i, int j)
@@ -414,6 +480,7 @@ double PairTunica::init_one(int i, int j)
     error->all(FLERR, "pair tunica: coefficients for atom types {} {} are not set (pair tunica "
                       "does not mix coefficients)", i, j);
   coeffs[j][i] = coeffs[i][j];
+  if (model == JKR) return maxrad[i] + maxrad[j] + jkr_max_gap(i, j);
   return coeffs[i][j].range_ratio * (maxrad[i] + maxrad[j]);
 }
 
@@ -517,26 +584,38 @@ double PairTunica::single(int i, int j, int itype, int jtype, double rsq, double
   double fmag = 0.0, energy = 0.0;
   int nc = 0, nb = 0;
   const bool w = wlc_dynamic;
+  // JKR: the stored state for a local atom i, else the geometric rule
+  bool contact = false;
+  if (model == JKR) {
+    const double radsum = radi + radj, d = radsum - r;
+    if (contacts && i < atom->nlocal && contacts->initialized) {
+      contact = contacts->in_contact(i, atom->tag[j]) &&
+          d >= jkr_dcr(radi * radj / radsum, interpolate(c.rep_c, c.rep_x, wcirc),
+                       interpolate(c.gam_c, c.gam_x, wcirc));
+    } else {
+      contact = d >= 0.0;
+    }
+  }
   switch (model) {
     case HERTZ:
-      w ? pair_force<HERTZ, true, true>(c, r, radi, radj, wcirc, fmag, energy, nc, nb)
-        : pair_force<HERTZ, false, true>(c, r, radi, radj, wcirc, fmag, energy, nc, nb);
+      w ? pair_force<HERTZ, true, true>(c, r, radi, radj, wcirc, contact, fmag, energy, nc, nb)
+        : pair_force<HERTZ, false, true>(c, r, radi, radj, wcirc, contact, fmag, energy, nc, nb);
       break;
     case NEOHOOKEAN:
-      w ? pair_force<NEOHOOKEAN, true, true>(c, r, radi, radj, wcirc, fmag, energy, nc, nb)
-        : pair_force<NEOHOOKEAN, false, true>(c, r, radi, radj, wcirc, fmag, energy, nc, nb);
+      w ? pair_force<NEOHOOKEAN, true, true>(c, r, radi, radj, wcirc, contact, fmag, energy, nc, nb)
+        : pair_force<NEOHOOKEAN, false, true>(c, r, radi, radj, wcirc, contact, fmag, energy, nc, nb);
       break;
     case TAYLOR:
-      w ? pair_force<TAYLOR, true, true>(c, r, radi, radj, wcirc, fmag, energy, nc, nb)
-        : pair_force<TAYLOR, false, true>(c, r, radi, radj, wcirc, fmag, energy, nc, nb);
+      w ? pair_force<TAYLOR, true, true>(c, r, radi, radj, wcirc, contact, fmag, energy, nc, nb)
+        : pair_force<TAYLOR, false, true>(c, r, radi, radj, wcirc, contact, fmag, energy, nc, nb);
       break;
     case POW:
-      w ? pair_force<POW, true, true>(c, r, radi, radj, wcirc, fmag, energy, nc, nb)
-        : pair_force<POW, false, true>(c, r, radi, radj, wcirc, fmag, energy, nc, nb);
+      w ? pair_force<POW, true, true>(c, r, radi, radj, wcirc, contact, fmag, energy, nc, nb)
+        : pair_force<POW, false, true>(c, r, radi, radj, wcirc, contact, fmag, energy, nc, nb);
       break;
     case JKR:
-      w ? pair_force<JKR, true, true>(c, r, radi, radj, wcirc, fmag, energy, nc, nb)
-        : pair_force<JKR, false, true>(c, r, radi, radj, wcirc, fmag, energy, nc, nb);
+      w ? pair_force<JKR, true, true>(c, r, radi, radj, wcirc, contact, fmag, energy, nc, nb)
+        : pair_force<JKR, false, true>(c, r, radi, radj, wcirc, contact, fmag, energy, nc, nb);
       break;
   }
   fforce = (r > 0.0) ? fmag / r : 0.0;

@@ -43,9 +43,11 @@ class PairTunica : public Pair {
   double memory_usage() override;
 
   // one pair: force (> 0 repulsive) and energy; used by compute() and single()
+  // `contact` is the JKR contact state of the pair (other models ignore it)
   template <int MODEL, bool WLC, bool ENERGY>
   inline void pair_force(const Coeff &c, double r, double radi, double radj, double wcirc,
-                         double &fmag, double &energy, int &ncontact, int &nbeyond) const;
+                         bool contact, double &fmag, double &energy, int &ncontact,
+                         int &nbeyond) const;
 
  protected:
   int model;
@@ -57,11 +59,15 @@ class PairTunica : public Pair {
   double *maxrad;      // largest radius per atom type, for cutoffs
   int xref_index;      // per-atom reference positions (custom d2_xref), -1 if unused
   int any_aniso;
+  class FixTunicaContacts *contacts;    // JKR contact state, nullptr for other models
+  double nbroken;                       // JKR contacts separated on this rank, cumulative
 
   virtual void allocate();
   template <int MODEL, bool ANISO, bool WLC, int EVMODE> void eval();
   template <int MODEL> void dispatch_eval(int eflag, int vflag);
   void coeff_to_line(FILE *, const Coeff &) const;
+  bool jkr_starts_in_contact(double d, double radsum) const;
+  double jkr_max_gap(int i, int j) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -24,6 +24,14 @@ struct Frame {
   double lref[3] = {0.0, 0.0, 0.0};
   int have_lref = 0;
 
+  Frame with_reference_box_of(const Frame &other) const
+  {
+    Frame f = *this;
+    for (int k = 0; k < 3; ++k) f.lref[k] = other.lref[k];
+    f.have_lref = other.have_lref;
+    return f;
+  }
+
   // |cos alpha| of the reference pair vector xref_j - xref_i to the local circumferential
   // direction. For a cylinder, e_theta is taken at the reference midpoint; a midpoint on the
   // axis has no e_theta and gets weight 0 (axial values).

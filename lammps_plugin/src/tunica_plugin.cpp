@@ -4,6 +4,7 @@
 
 #include "bond_tunica_wlc.h"
 #include "compute_tunica_wlc.h"
+#include "fix_tunica_contacts.h"
 #include "pair_tunica.h"
 
 #include "lammps.h"
@@ -31,6 +32,10 @@ void lammpsplugin_init(void *lmp, void *handle, void *regfunc);
 
 static Pair *pair_tunica_creator(LAMMPS *lmp) { return new PairTunica(lmp); }
 static Bond *bond_tunica_wlc_creator(LAMMPS *lmp) { return new BondTunicaWLC(lmp); }
+static Fix *fix_tunica_contacts_creator(LAMMPS *lmp, int narg, char **arg)
+{
+  return new FixTunicaContacts(lmp, narg, arg);
+}
 static Compute *compute_tunica_wlc_creator(LAMMPS *lmp, int narg, char **arg)
 {
   return new ComputeTunicaWLC(lmp, narg, arg);
@@ -55,6 +60,12 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "tunica/wlc";
   plugin.info = "tunica media static wormlike-chain bonds, anisotropic";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &bond_tunica_wlc_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "TUNICA/CONTACTS";
+  plugin.info = "internal: JKR contact state of pair tunica jkr";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_tunica_contacts_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "compute";
