@@ -51,20 +51,27 @@ template <bool ENERGY> inline ForceEnergy neohookean_taylor(double d, double rt,
 
 // g(t) = int_0^t s^4 [1 + 1/(1-s) + 1/(1-s)^2] ds, the dimensionless exact neo-Hookean energy.
 // Closed form g = t/(1-t) + 2t + t^2/2 - t^4/4 + t^5/5 + 3 log(1-t); its terms cancel to
-// O(t^5) at small t, so below t = 0.4 the power series 3 t^5/5 + sum_{n>=1} (n+2) t^(n+5)/(n+5)
-// is used instead (relative error of either below 1e-13 on its side of the switch).
+// O(t^5) at small t, so below t = 0.3 the power series g = t^5 sum_n c_n t^n, c_0 = 3/5,
+// c_n = (n+2)/(n+5), is summed instead (Horner, as many terms as t needs for 1e-16). The
+// closed form's relative error at t = 0.3 is below 1e-12.
+struct NeohookeanSeries {
+  static constexpr int N = 32;    // 0.3^32 < 2e-17
+  double c[N];
+  constexpr NeohookeanSeries() : c()
+  {
+    c[0] = 0.6;
+    for (int n = 1; n < N; ++n) c[n] = double(n + 2) / double(n + 5);
+  }
+};
 inline double neohookean_g(double t)
 {
-  if (t < 0.4) {
-    const double t5 = t * t * t * t * t;
-    double sum = 0.6, tn = 1.0;
-    for (int n = 1; n < 60; ++n) {
-      tn *= t;
-      const double term = (n + 2) * tn / (n + 5);
-      sum += term;
-      if (term < 1e-17 * sum) break;
-    }
-    return t5 * sum;
+  static constexpr NeohookeanSeries series;
+  if (t < 0.3) {
+    const int nterms = (t < 0.1) ? 17 : (t < 0.2) ? 24 : NeohookeanSeries::N;
+    double sum = series.c[nterms - 1];
+    for (int n = nterms - 2; n >= 0; --n) sum = sum * t + series.c[n];
+    const double t2 = t * t;
+    return t2 * t2 * t * sum;
   }
   const double t2 = t * t;
   return t / (1.0 - t) + 2.0 * t + 0.5 * t2 - 0.25 * t2 * t2 + 0.2 * t2 * t2 * t +
