@@ -107,7 +107,7 @@ template <bool ANISO, int EVMODE> void BondTunicaWLC::eval()
     const double wcirc = ANISO ? weight(i1, i2, type) : 0.0;
     const double lmax = interpolate(lmax_c[type], lmax_x[type], wcirc) * radsum;
     const double kbt = interpolate(kbt_c[type], kbt_x[type], wcirc);
-    const ForceEnergy fe = wlc<EVMODE == 2>(r, lmax, kbt, zcont);
+    const WLCForce fe = wlc<EVMODE == 2>(r, lmax, kbt, zcont);
 
     // statistics count each bond once, also when newton off duplicates it across ranks
     const double share = (newton_bond || (i1 < nlocal && i2 < nlocal)) ? 1.0 : 0.5;
@@ -119,7 +119,7 @@ template <bool ANISO, int EVMODE> void BondTunicaWLC::eval()
       error->one(FLERR, "bond tunica/wlc: bond between atoms {} and {} stretched to z = x/lmax "
                         "= {} beyond zerror = {}", atom->tag[i1], atom->tag[i2], z, zerror);
 
-    const double fbond = (r > 0.0) ? fe.f / r : 0.0;
+    const double fbond = fe.f_over_x;
     if (newton_bond || i1 < nlocal) {
       f[i1][0] += delx * fbond;
       f[i1][1] += dely * fbond;
@@ -324,7 +324,7 @@ double BondTunicaWLC::single(int type, double rsq, int i, int j, double &fforce)
   const double wcirc = (xref_index >= 0) ? weight(i, j, type) : 0.0;
   const double lmax = interpolate(lmax_c[type], lmax_x[type], wcirc) * radsum;
   const double kbt = interpolate(kbt_c[type], kbt_x[type], wcirc);
-  const ForceEnergy fe = wlc<true>(r, lmax, kbt, zcont);
-  fforce = (r > 0.0) ? fe.f / r : 0.0;
+  const WLCForce fe = wlc<true>(r, lmax, kbt, zcont);
+  fforce = fe.f_over_x;
   return fe.u - wlc<true>(radsum, lmax, kbt, zcont).u;
 }

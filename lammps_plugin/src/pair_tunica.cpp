@@ -123,7 +123,7 @@ inline void PairTunica::pair_force(const Coeff &c, double r, double radi, double
     const double lmax = interpolate(c.lmax_c, c.lmax_x, wcirc) * radsum;
     if (r < lmax) {
       const double kbt = interpolate(c.kbt_c, c.kbt_x, wcirc);
-      const ForceEnergy fe = wlc<ENERGY>(r, lmax, kbt, zcont);
+      const WLCForce fe = wlc<ENERGY>(r, lmax, kbt, zcont);
       fmag += fe.f;
       // shift so the energy is continuous (zero) at the range lmax
       if (ENERGY) energy += fe.u - wlc<true>(lmax, lmax, kbt, zcont).u;

@@ -135,34 +135,39 @@ template <bool ENERGY> inline ForceEnergy power_law(double x, double xc, double 
 
 // ---------------------------------------------------------------- attraction
 
-// Raw wormlike-chain energy kBT (3z^2 - 2z^3) / (1 - z), z < 1. Non-negative and increasing.
-inline double wlc_energy_raw(double z, double kbt)
-{
-  return kbt * z * z * (3.0 - 2.0 * z) / (1.0 - z);
-}
-
 // Wormlike chain (paper 2.5), z = x / lmax:
-// F = -(kBT / lmax) [6z + (3z^2 - 2z^3) / (1-z)^2] (attractive), U = kBT (3z^2 - 2z^3)/(1-z).
+// F = -(kBT / lmax) [6z + (3z^2 - 2z^3) / (1-z)^2] (attractive), U = kBT (3z^2 - 2z^3)/(1-z)
+// (non-negative and increasing).
 // Past z = zcont the force continues linearly in x with its slope at zcont (C1), so a trial
 // step beyond lmax gives a large but finite restoring force and a growing energy.
+// `f_over_x` is F / x, which the styles need for the force vector; below zcont it comes
+// without a division and stays finite as x -> 0.
+struct WLCForce : ForceEnergy {
+  double f_over_x = 0.0;
+};
+
 template <bool ENERGY>
-inline ForceEnergy wlc(double x, double lmax, double kbt, double zcont)
+inline WLCForce wlc(double x, double lmax, double kbt, double zcont)
 {
-  ForceEnergy r;
-  const double z = x / lmax;
+  WLCForce r;
+  const double inv_lmax = 1.0 / lmax;
+  const double z = x * inv_lmax;
   const double zz = (z <= zcont) ? z : zcont;
-  const double w = 1.0 - zz;
-  const double fz = -(kbt / lmax) * (6.0 * zz + zz * zz * (3.0 - 2.0 * zz) / (w * w));
+  const double iw = 1.0 / (1.0 - zz);
+  const double core = zz * (3.0 - 2.0 * zz) * iw * iw;    // (3z - 2z^2) / (1-z)^2
+  const double k = kbt * inv_lmax;
+  const double fz = -k * zz * (6.0 + core);
   if (z <= zcont) {
     r.f = fz;
-    if (ENERGY) r.u = wlc_energy_raw(zz, kbt);
+    r.f_over_x = -k * inv_lmax * (6.0 + core);
+    if (ENERGY) r.u = kbt * zz * zz * (3.0 - 2.0 * zz) * iw;
     return r;
   }
-  const double slope =
-      -(kbt / (lmax * lmax)) * (6.0 + zz * (6.0 - 6.0 * zz + 2.0 * zz * zz) / (w * w * w));
+  const double slope = -k * inv_lmax * (6.0 + zz * (6.0 - 6.0 * zz + 2.0 * zz * zz) * iw * iw * iw);
   const double dx = x - zz * lmax;
   r.f = fz + slope * dx;
-  if (ENERGY) r.u = wlc_energy_raw(zz, kbt) - (fz * dx + 0.5 * slope * dx * dx);
+  r.f_over_x = r.f / x;
+  if (ENERGY) r.u = kbt * zz * zz * (3.0 - 2.0 * zz) * iw - (fz * dx + 0.5 * slope * dx * dx);
   r.beyond = true;
   return r;
 }
