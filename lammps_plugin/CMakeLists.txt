@@ -30,8 +30,10 @@ message(STATUS "LAMMPS wheel: ${LAMMPS_PYDIR}; MPICH: ${MPICH_PREFIX}")
 add_library(tunicaplugin MODULE
   src/tunica_plugin.cpp src/pair_tunica.cpp src/bond_tunica_wlc.cpp
   src/compute_tunica_wlc.cpp src/fix_tunica_contacts.cpp src/tunica_frame.cpp)
-# LAMMPS loads only files named *plugin.so from LAMMPS_PLUGIN_PATH
-set_target_properties(tunicaplugin PROPERTIES PREFIX "" SUFFIX ".so")
+# LAMMPS loads only files named *plugin.so from LAMMPS_PLUGIN_PATH. Only the registration
+# function is exported, so a second build loaded into the same process cannot mix with this one
+set_target_properties(tunicaplugin PROPERTIES PREFIX "" SUFFIX ".so"
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(tunicaplugin PRIVATE
   "${LAMMPS_PYDIR}/include/lammps" "${MPICH_PREFIX}/include")
 target_compile_definitions(tunicaplugin PRIVATE LAMMPS_SMALLBIG)

@@ -28,10 +28,14 @@ BondTunicaWLC::BondTunicaWLC(LAMMPS *lmp) : Bond(lmp)
   check_start = 1;
   nbeyond_local = 0.0;
   zmax_local = 0.0;
+  wcache = nullptr;
+  wcache_max = wcache_n = 0;
+  wcache_calls = -1;
 }
 
 BondTunicaWLC::~BondTunicaWLC()
 {
+  memory->destroy(wcache);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(kbt_c);
@@ -83,6 +87,22 @@ void BondTunicaWLC::compute(int eflag, int vflag)
   }
 }
 
+void BondTunicaWLC::update_weights()
+{
+  const int nbondlist = neighbor->nbondlist;
+  if (neighbor->ncalls == wcache_calls && nbondlist == wcache_n) return;
+  if (nbondlist > wcache_max) {
+    wcache_max = nbondlist;
+    memory->destroy(wcache);
+    memory->create(wcache, wcache_max, "bond:wcache");
+  }
+  int **bondlist = neighbor->bondlist;
+  for (int n = 0; n < nbondlist; n++)
+    wcache[n] = weight(bondlist[n][0], bondlist[n][1], bondlist[n][2]);
+  wcache_n = nbondlist;
+  wcache_calls = neighbor->ncalls;
+}
+
 template <bool ANISO, int EVMODE> void BondTunicaWLC::eval()
 {
   double **x = atom->x;
@@ -93,6 +113,7 @@ template <bool ANISO, int EVMODE> void BondTunicaWLC::eval()
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;
 
+  if (ANISO) update_weights();
   double nbeyond = 0.0, zmax = 0.0;
   for (int n = 0; n < nbondlist; n++) {
     const int i1 = bondlist[n][0];
@@ -104,7 +125,7 @@ template <bool ANISO, int EVMODE> void BondTunicaWLC::eval()
     const double delz = x[i1][2] - x[i2][2];
     const double r = std::sqrt(delx * delx + dely * dely + delz * delz);
     const double radsum = radius[i1] + radius[i2];
-    const double wcirc = ANISO ? weight(i1, i2, type) : 0.0;
+    const double wcirc = ANISO ? wcache[n] : 0.0;
     const double lmax = interpolate(lmax_c[type], lmax_x[type], wcirc) * radsum;
     const double kbt = interpolate(kbt_c[type], kbt_x[type], wcirc);
     const WLCForce fe = wlc<EVMODE == 2>(r, lmax, kbt, zcont);
@@ -245,6 +266,7 @@ void BondTunicaWLC::init_style()
                          : Tunica::find_reference_optional(lmp);
   if (xref_index >= 0) Tunica::record_reference_box(lmp, frame);
   check_start = 1;
+  wcache_calls = -1;
 }
 
 double BondTunicaWLC::equilibrium_distance(int /*i*/)

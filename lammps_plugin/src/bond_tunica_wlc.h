@@ -39,7 +39,14 @@ class BondTunicaWLC : public Bond {
   int check_start;    // check every bond against lmax in the first compute() of a run
   Tunica::Frame frame;
 
+  // orientation weights of the bond list, constant per bond: recomputed only when the
+  // neighbour build (which rebuilds the bond list) has run again
+  double *wcache;
+  int wcache_max, wcache_n;
+  bigint wcache_calls;
+
   void allocate();
+  void update_weights();
   template <bool ANISO, int EVMODE> void eval();
   inline double weight(int i1, int i2, int type) const;
   void check_length(int i1, int i2, int type, double r, double lmax, double radsum) const;

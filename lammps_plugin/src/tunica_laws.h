@@ -67,11 +67,17 @@ inline double neohookean_g(double t)
 {
   static constexpr NeohookeanSeries series;
   if (t < 0.3) {
-    const int nterms = (t < 0.1) ? 17 : (t < 0.2) ? 24 : NeohookeanSeries::N;
-    double sum = series.c[nterms - 1];
-    for (int n = nterms - 2; n >= 0; --n) sum = sum * t + series.c[n];
-    const double t2 = t * t;
-    return t2 * t2 * t * sum;
+    // four interleaved Horner chains in t^4: independent multiply-adds pipeline better
+    const int nterms = (t < 0.1) ? 20 : (t < 0.2) ? 24 : NeohookeanSeries::N;
+    const double t2 = t * t, t4 = t2 * t2;
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    for (int n = nterms - 4; n >= 0; n -= 4) {
+      s0 = s0 * t4 + series.c[n];
+      s1 = s1 * t4 + series.c[n + 1];
+      s2 = s2 * t4 + series.c[n + 2];
+      s3 = s3 * t4 + series.c[n + 3];
+    }
+    return t4 * t * ((s0 + t * s1) + t2 * (s2 + t * s3));
   }
   const double t2 = t * t;
   return t / (1.0 - t) + 2.0 * t + 0.5 * t2 - 0.25 * t2 * t2 + 0.2 * t2 * t2 * t +

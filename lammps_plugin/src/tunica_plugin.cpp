@@ -27,7 +27,8 @@ typedef struct {
   void *handle;
 } lammpsplugin_t;
 typedef void (*lammpsplugin_regfunc)(lammpsplugin_t *, void *);
-void lammpsplugin_init(void *lmp, void *handle, void *regfunc);
+__attribute__((visibility("default"))) void lammpsplugin_init(void *lmp, void *handle,
+                                                              void *regfunc);
 }
 
 static Pair *pair_tunica_creator(LAMMPS *lmp) { return new PairTunica(lmp); }
