@@ -37,8 +37,8 @@ def plot_stress_stretch(curves: Sequence[Curve], reference: Curve | Sequence[Cur
     ax = _axes(ax)
     refs = [] if reference is None else ([reference] if isinstance(reference, Curve)
                                          else list(reference))
-    for ref in refs:
-        ax.plot(ref.stretch, ref.stress_kpa, "-", color="0.3", lw=1.5, label=ref.label)
+    for ref, style in zip(refs, ["-", "--", ":", "-."] * len(refs)):
+        ax.plot(ref.stretch, ref.stress_kpa, style, color="0.3", lw=1.5, label=ref.label)
     for curve in curves:
         ax.plot(curve.stretch, curve.stress_kpa, marker=marker, ms=3, lw=1, label=curve.label)
     ax.set_xlabel("stretch $\\lambda = L / l$")

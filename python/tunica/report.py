@@ -1,0 +1,143 @@
+"""Post-processing of stretch runs: CSV, stress-stretch figure against experiment (paper
+Fig. 5), the numbers to judge a curve by, and a picture of the stretched sample (paper Fig. 4).
+
+Command line (console script ``tunica-stretch-report``)::
+
+    tunica-stretch-report results/stretch_circumferential_paper [more prefixes ...]
+        [--experiment CSV] [--png FILE]
+
+Each prefix is a deck's output prefix (``<prefix>.dat`` and ``<prefix>.log``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from . import experiment
+from .stretch import StretchResult, load_result
+
+CHECK_STRETCHES = (1.1, 1.2, 1.3)
+
+
+@dataclass
+class CurveSummary:
+    """Figures of one stretch curve (stresses in kPa)."""
+
+    label: str
+    sigma_at: dict[float, float]
+    lambda_max: float
+    lambda_lock: float
+    J_range: tuple[float, float]
+    error_at: dict[float, float]          # relative error against the reference
+    error_range: tuple[float, float]      # stretch range the mean error covers
+    mean_abs_error: float
+    max_abs_error: float
+    converged: bool
+    status: str
+
+    def lines(self) -> list[str]:
+        fmt = lambda v: "n/a" if not np.isfinite(v) else f"{v:.4g}"  # noqa: E731
+        out = [f"{self.label}: status {self.status}, every increment converged: {self.converged}",
+               "  sigma [kPa] at lambda " + ", ".join(f"{k}: {fmt(v)}"
+                                                   for k, v in self.sigma_at.items()),
+               f"  last stretch {self.lambda_max:.4f}, locking stretch (z_max = 0.95) "
+               f"{fmt(self.lambda_lock)}, J in [{self.J_range[0]:.3f}, {self.J_range[1]:.3f}]"]
+        if self.error_at:
+            out.append("  relative error vs reference at lambda " + ", ".join(
+                f"{k}: {fmt(100 * v)} %" for k, v in self.error_at.items()))
+            out.append(f"  over lambda {self.error_range[0]:.3f}-{self.error_range[1]:.3f}: mean "
+                       f"|error| {fmt(100 * self.mean_abs_error)} %, max "
+                       f"{fmt(100 * self.max_abs_error)} %")
+        return out
+
+
+def summarize(result: StretchResult, reference: experiment.Curve | None = None,
+              lo: float = 1.1, hi: float = 1.33) -> CurveSummary:
+    """Stresses at lambda = 1.1, 1.2, 1.3 and, with a reference curve, the relative errors
+    there and over the reference points with lo <= lambda <= min(hi, last model stretch)."""
+    sigma_at = {lam: float(result.stress_at(lam)) for lam in CHECK_STRETCHES}
+    err_at, mean_err, max_err, span = {}, math.nan, math.nan, (lo, hi)
+    if reference is not None:
+        err_at = {lam: float(experiment.relative_error(result.lam, result.sigma, reference,
+                                                       np.array([lam]))[0])
+                  for lam in CHECK_STRETCHES}
+        top = min(hi, float(result.lam.max()))
+        pts = reference.stretch[(reference.stretch >= lo) & (reference.stretch <= top)]
+        if len(pts):
+            err = experiment.relative_error(result.lam, result.sigma, reference, pts)
+            mean_err, max_err = float(np.nanmean(np.abs(err))), float(np.nanmax(np.abs(err)))
+        span = (lo, top)
+    return CurveSummary(
+        label=f"{result.direction} ({Path(result.out).name})", sigma_at=sigma_at,
+        lambda_max=float(result.lam.max()), lambda_lock=result.lambda_lock,
+        J_range=(float(result.J.min()), float(result.J.max())), error_at=err_at,
+        error_range=span, mean_abs_error=mean_err, max_abs_error=max_err,
+        converged=bool(np.all(result.converged == 1)), status=result.status)
+
+
+def model_name(result: StretchResult) -> str:
+    """The model include file of a run (from the .dat header), without directory."""
+    for line in result.header:
+        if " model " in line:
+            return Path(line.rsplit(" model ", 1)[1].strip()).stem
+    return "?"
+
+
+def curve_of(result: StretchResult) -> experiment.Curve:
+    """The model curve (sigma against lambda) of a stretch run."""
+    return experiment.Curve(result.lam, result.sigma, f"model, {result.direction}")
+
+
+def stress_stretch_figure(results: list[StretchResult], reference: experiment.Curve | None,
+                          path: str | Path) -> Path:
+    """Write the stress-stretch figure (model curves, reference and Demiray fit) to `path`."""
+    from .plotting import plot_stress_stretch
+
+    refs = [reference] if reference is not None else []
+    if reference is None or "Demiray" not in reference.label:
+        refs.append(experiment.demiray_curve())
+    ax = plot_stress_stretch([curve_of(r) for r in results], refs)
+    models = sorted({model_name(r) for r in results})
+    ax.set_title("uniaxial stretch, model " + ", ".join(models), fontsize=8)
+    path = Path(path)
+    ax.get_figure().savefig(path, dpi=150)
+    return path
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="tunica-stretch-report", description=__doc__.split(
+        "\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("prefix", nargs="+", help="output prefix of a stretch deck run")
+    parser.add_argument("--experiment", default=None,
+                        help="CSV of stretch, Cauchy stress [kPa] (default: the shared "
+                             "Holzapfel 2005 table if present, else the Demiray fit)")
+    parser.add_argument("--png", default=None, help="figure path (default <first prefix>.png)")
+    args = parser.parse_args(argv)
+    try:
+        results = [load_result(p) for p in args.prefix]
+        reference = experiment.reference_curve(args.experiment)
+    except (OSError, ValueError) as exc:
+        print(f"ERROR: {exc}", file=sys.stderr)
+        return 2
+    for prefix, result in zip(args.prefix, results):
+        if len(result) == 0:
+            print(f"ERROR: {prefix}.dat holds no increment yet", file=sys.stderr)
+            return 2
+        result.to_csv(f"{prefix}.csv")
+        print(f"wrote {prefix}.csv")
+        # only the circumferential experiment exists: compare circumferential curves only
+        ref = reference if result.direction == "circumferential" else None
+        print("\n".join(summarize(result, ref).lines()))
+    png = stress_stretch_figure(results, reference, args.png or f"{args.prefix[0]}.png")
+    print(f"wrote {png} (reference: {reference.label})")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
