@@ -82,3 +82,14 @@ def test_plots_render(tmp_path):
     ax = plotting.plot_sample(lat.positions, lat.positions[:, 0], label="x [um]")
     ax.get_figure().savefig(tmp_path / "sample.png")
     assert (tmp_path / "sample.png").stat().st_size > 1000
+
+
+def test_read_dump_last_snapshot(strip, tmp_path):
+    lat, _ = strip
+    ids = np.arange(1, lat.n_atoms + 1)
+    dump = tmp_path / "two.dump"
+    write_dump(dump, ids, lat.positions, lat.box, 0)
+    write_dump(dump, ids[::-1], 2 * lat.positions[::-1], lat.box, 1)
+    cols = trajectory.read_dump(dump)
+    np.testing.assert_array_equal(cols["id"], ids)
+    np.testing.assert_allclose(cols["x"], 2 * lat.positions[:, 0])

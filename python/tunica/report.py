@@ -110,6 +110,32 @@ def stress_stretch_figure(results: list[StretchResult], reference: experiment.Cu
     return path
 
 
+PULL_COLUMN = {"circumferential": "c_stress[2]", "axial": "c_stress[1]"}
+
+
+def sample_figure(dump: str | Path, direction: str, path: str | Path) -> Path:
+    """Picture of the stretched strip (x-y plane, paper Fig. 4) coloured by each cell's
+    stress along the pull, -S_pull / V_cell [kPa], from a dump with the columns
+    ``id radius x y z c_stress[1] c_stress[2] c_stress[3]`` (compute stress/atom of the pair
+    and bond forces: the projection of the cell-cell forces on the pull direction)."""
+    from .plotting import plot_sample
+    from .trajectory import read_dump
+
+    cols = read_dump(dump)
+    key = PULL_COLUMN[direction]
+    if key not in cols:
+        raise ValueError(f"{dump}: no column {key} (needs compute stress/atom as c_stress)")
+    volume = 4.0 / 3.0 * np.pi * cols["radius"] ** 3
+    stress = -cols[key] / volume
+    positions = np.column_stack([cols["x"], cols["y"], cols["z"]])
+    ax = plot_sample(positions, stress, plane="xy", radius=float(cols["radius"].max()),
+                     label=f"cell stress along the pull ({direction}) [kPa]")
+    ax.set_title(f"{direction} stretch, last increment: x axial, y circumferential", fontsize=8)
+    path = Path(path)
+    ax.get_figure().savefig(path, dpi=150)
+    return path
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="tunica-stretch-report", description=__doc__.split(
         "\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -134,6 +160,9 @@ def main(argv: list[str] | None = None) -> int:
         # only the circumferential experiment exists: compare circumferential curves only
         ref = reference if result.direction == "circumferential" else None
         print("\n".join(summarize(result, ref).lines()))
+        dump = Path(f"{prefix}_final.dump")
+        if dump.is_file():
+            print(f"wrote {sample_figure(dump, result.direction, f'{prefix}_cells.png')}")
     png = stress_stretch_figure(results, reference, args.png or f"{args.prefix[0]}.png")
     print(f"wrote {png} (reference: {reference.label})")
     return 0

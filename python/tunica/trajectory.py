@@ -183,3 +183,20 @@ class StretchAnalysis(AnalysisBase):
         self.results.lambda_circumferential = lam[:, 1]
         self.results.lambda_radial = lam[:, 2]
         self.results.J = lam.prod(axis=1)
+
+
+def read_dump(path: str | os.PathLike) -> dict[str, np.ndarray]:
+    """The last snapshot of a LAMMPS text dump (``dump custom`` / ``write_dump``) as columns
+    keyed by their names in the ``ITEM: ATOMS`` line, sorted by atom ID when ``id`` is one."""
+    with _open(path) as f:
+        lines = f.read().splitlines()
+    starts = [k for k, line in enumerate(lines) if line.startswith("ITEM: ATOMS")]
+    if not starts:
+        raise ValueError(f"{path}: no 'ITEM: ATOMS' section (not a LAMMPS text dump)")
+    k = starts[-1]
+    names = lines[k].split()[2:]
+    n = int(lines[lines.index("ITEM: NUMBER OF ATOMS", max(0, k - 10)) + 1])
+    table = np.loadtxt(lines[k + 1:k + 1 + n], ndmin=2)
+    if "id" in names:
+        table = table[np.argsort(table[:, names.index("id")])]
+    return {name: table[:, i] for i, name in enumerate(names)}
