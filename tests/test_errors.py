@@ -555,5 +555,6 @@ def test_frame_from_command_line(lmp_factory, cells):
     assert ok.extract_variable("frame") == "frame axis 1 0 0"
     split = lmp_factory("-var", "frame", "frame", "axis", "1", "0", "0")
     include_system(split, cells)
-    with raises("'frame' needs 'axis ex ey ez'"):
+    # the style line then reads "frame zcont 0.95": the frame kind is what is wrong
+    with raises("unknown frame kind 'zcont' (expected axis or cylinder)"):
         split.command(f"include {PARAMS / 'table3_wmlc_neohookean.in'}")

@@ -104,23 +104,30 @@ def test_periodic_images(strip, nprocs):
     assert_same(serial, shifted)
 
 
+def run_followup(tmp: Path, name: str, head: str):
+    """Run a deck that builds the system its own way (`head`), then evaluates and records it
+    like DECK does; returns (thermo, dump)."""
+    deck = head + f"""
+neighbor 10.0 bin
+run 0 post no
+print "$(pe:%.17g) $(evdwl:%.17g) $(ebond:%.17g) $(pxx:%.17g) $(pyy:%.17g) $(pzz:%.17g) $(pxy:%.17g)" file {tmp / name}.thermo
+write_dump all custom {tmp / name}.dump id fx fy fz modify sort id format float %.17g
+"""
+    (tmp / f"{name}.in").write_text(deck)
+    proc = subprocess.run(lmp_command(1) + ["-in", f"{name}.in", "-log", "none"],
+                          capture_output=True, text=True, cwd=tmp, timeout=300)
+    assert proc.returncode == 0, proc.stdout[-3000:]
+    return (np.array((tmp / f"{name}.thermo").read_text().split(), float),
+            np.loadtxt(tmp / f"{name}.dump", skiprows=9))
+
+
 def test_restart_round_trip(strip):
     tmp, serial = strip
     run_deck(tmp, "torestart", after=f"write_restart {tmp / 'state.restart'}")
-    deck = f"""
+    restarted = run_followup(tmp, "restarted", f"""
 read_restart {tmp / 'state.restart'}
 fix Reference all property/atom d2_xref 3 i_layer ghost yes
-neighbor 10.0 bin
-run 0 post no
-print "$(pe:%.17g) $(evdwl:%.17g) $(ebond:%.17g) $(pxx:%.17g) $(pyy:%.17g) $(pzz:%.17g) $(pxy:%.17g)" file {tmp / 'restarted.thermo'}
-write_dump all custom {tmp / 'restarted.dump'} id fx fy fz modify sort id format float %.17g
-"""
-    (tmp / "restarted.in").write_text(deck)
-    proc = subprocess.run(lmp_command(1) + ["-in", "restarted.in", "-log", "none"],
-                          capture_output=True, text=True, cwd=tmp, timeout=300)
-    assert proc.returncode == 0, proc.stdout[-3000:]
-    restarted = (np.array((tmp / "restarted.thermo").read_text().split(), float),
-                 np.loadtxt(tmp / "restarted.dump", skiprows=9))
+""")
     assert_same(serial, restarted)
 
 
@@ -131,7 +138,7 @@ def test_write_data_round_trip(strip):
     run_deck(tmp, "todata", after=f"write_data {tmp / 'state.data'}")
     text = (tmp / "state.data").read_text()
     assert "Reference" in text and "Pair Coeffs # tunica" in text and "Bond Coeffs" in text
-    deck = f"""
+    reread = run_followup(tmp, "reread", f"""
 units micro
 atom_style bpm/sphere
 boundary f f f
@@ -140,15 +147,5 @@ special_bonds lj/coul 1 1 1
 pair_style tunica neohookean
 bond_style tunica/wlc
 read_data {tmp / 'state.data'} fix Reference NULL Reference
-neighbor 10.0 bin
-run 0 post no
-print "$(pe:%.17g) $(evdwl:%.17g) $(ebond:%.17g) $(pxx:%.17g) $(pyy:%.17g) $(pzz:%.17g) $(pxy:%.17g)" file {tmp / 'reread.thermo'}
-write_dump all custom {tmp / 'reread.dump'} id fx fy fz modify sort id format float %.17g
-"""
-    (tmp / "reread.in").write_text(deck)
-    proc = subprocess.run(lmp_command(1) + ["-in", "reread.in", "-log", "none"],
-                          capture_output=True, text=True, cwd=tmp, timeout=300)
-    assert proc.returncode == 0, proc.stdout[-3000:]
-    reread = (np.array((tmp / "reread.thermo").read_text().split(), float),
-              np.loadtxt(tmp / "reread.dump", skiprows=9))
+""")
     assert_same(serial, reread)
