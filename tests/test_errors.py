@@ -55,6 +55,17 @@ def test_exceptions_enabled(lmp_factory):
     ("pair_style tunica neohookean tguard abc", "'abc'"),
     ("bond_style tunica/wlc wlc yes", "unknown keyword 'wlc'"),
     ("bond_style tunica/wlc zerror", "'zerror' needs a value"),
+    # thresholds outside their range
+    ("pair_style tunica neohookean wlc yes zcont 0", "zcont = 0 must lie in (0, 1)"),
+    ("pair_style tunica neohookean wlc yes zcont 1", "zcont = 1 must lie in (0, 1)"),
+    ("pair_style tunica neohookean zcont 1.5", "zcont = 1.5 must lie in (0, 1)"),
+    ("pair_style tunica neohookean tguard 0", "tguard = 0 must lie in (0, 1)"),
+    ("pair_style tunica neohookean tguard 1", "tguard = 1 must lie in (0, 1)"),
+    ("pair_style tunica neohookean tguard -0.2", "tguard = -0.2 must lie in (0, 1)"),
+    ("bond_style tunica/wlc zcont 0", "zcont = 0 must lie in (0, 1)"),
+    ("bond_style tunica/wlc zcont 1.01", "zcont = 1.01 must lie in (0, 1)"),
+    ("bond_style tunica/wlc zerror 0", "zerror = 0 must be positive"),
+    ("bond_style tunica/wlc zerror -1", "zerror = -1 must be positive"),
 ])
 def test_style_syntax(lmp_factory, line, text):
     lmp = lmp_factory()
@@ -98,25 +109,6 @@ def test_bad_frame(lmp_factory, style, frame, text):
     prefix = " ".join(style.split()[:2]) + ": "  # "pair_style tunica: ", "bond_style tunica/wlc: "
     with raises(text if text == "'one'" else prefix + text):
         lmp.command(f"{style} {frame}")
-
-
-@pytest.mark.parametrize("line,text", [
-    ("pair_style tunica neohookean wlc yes zcont 0", "zcont = 0 must lie in (0, 1)"),
-    ("pair_style tunica neohookean wlc yes zcont 1", "zcont = 1 must lie in (0, 1)"),
-    ("pair_style tunica neohookean zcont 1.5", "zcont = 1.5 must lie in (0, 1)"),
-    ("pair_style tunica neohookean tguard 0", "tguard = 0 must lie in (0, 1)"),
-    ("pair_style tunica neohookean tguard 1", "tguard = 1 must lie in (0, 1)"),
-    ("pair_style tunica neohookean tguard -0.2", "tguard = -0.2 must lie in (0, 1)"),
-    ("bond_style tunica/wlc zcont 0", "zcont = 0 must lie in (0, 1)"),
-    ("bond_style tunica/wlc zcont 1.01", "zcont = 1.01 must lie in (0, 1)"),
-    ("bond_style tunica/wlc zerror 0", "zerror = 0 must be positive"),
-    ("bond_style tunica/wlc zerror -1", "zerror = -1 must be positive"),
-])
-def test_threshold_range(lmp_factory, line, text):
-    lmp = lmp_factory()
-    box(lmp)
-    with raises(text):
-        lmp.command(line)
 
 
 # ---------------------------------------------------------------- pair_coeff / bond_coeff
