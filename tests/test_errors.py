@@ -550,3 +550,15 @@ def test_frame_from_command_line(lmp_factory, cells):
     # the style line then reads "frame zcont 0.95": the frame kind is what is wrong
     with raises("unknown frame kind 'zcont' (expected axis or cylinder)"):
         split.command(f"include {PARAMS / 'table3_wmlc_neohookean.in'}")
+
+
+def test_reference_without_ghost_yes(lmp_factory):
+    lmp = lmp_factory()
+    for c in ["units micro", "atom_style bpm/sphere", "boundary f f f",
+              "fix Reference all property/atom d2_xref 3", "region b block -100 100 -100 100 -100 100",
+              "create_box 1 b", "create_atoms 1 single 0 0 0", "create_atoms 1 single 0 70 0",
+              "set group all diameter 72 density 1", "pair_style tunica neohookean",
+              "pair_coeff * * 23.35 0.24"]:
+        lmp.command(c)
+    with raises("the reference positions must reach ghost atoms"):
+        lmp.command("run 0 post no")

@@ -197,3 +197,44 @@ def test_strip_pulled_apart(lmp_factory):
         broken.append(lmp.numpy.extract_compute("c", 0, 1)[2])
     assert broken[-1] > broken[0] and broken[-1] > 10
     assert np.all(np.isfinite(np.asarray(lmp.numpy.extract_atom("f"))))
+
+
+def test_created_atoms_start_without_contacts(lmp_factory, cells):
+    """An atom created after the contact state exists (here into the slot of a deleted one)
+    inherits nothing: apart from its neighbours it feels no force."""
+    lmp = lmp_factory()
+    cells(lmp, [[0, 0, 0], [0, 2 * R, 0], [0, 4 * R, 0], [0, 6 * R, 0]], [R] * 4,
+          box=([-300] * 3, [300] * 3))
+    lmp.command("pair_style tunica jkr")
+    lmp.command(f"pair_coeff * * {E} {E} {GAMMA} {GAMMA}")
+    lmp.command("compute c all pair tunica")
+    lmp.command("run 0 post no")
+    assert lmp.numpy.extract_compute("c", 0, 1)[0] == 3
+    lmp.command("group first id 1")
+    lmp.command("delete_atoms group first")
+    # a new cell 5 um away from cell 3 (never in contact)
+    lmp.command(f"create_atoms 1 single 0 {4 * R} {2 * R + 5.0} units box")
+    lmp.command(f"set atom 5 diameter {2 * R} density 1.0")
+    lmp.command("run 0 post no")
+    assert lmp.numpy.extract_compute("c", 0, 1)[0] == 2
+    ids = np.asarray(lmp.numpy.extract_atom("id"))
+    f = np.asarray(lmp.numpy.extract_atom("f"))
+    assert np.all(f[ids == 5] == 0.0)
+
+
+def test_single_follows_the_contact_rule(lmp_factory, cells, tmp_path):
+    """pair_write (single) of two separated cells: no force while apart, the JKR force once
+    they overlap (a pair not in contact snaps in at d >= 0)."""
+    lmp = lmp_factory()
+    cells(lmp, [[0, 0, 0], [0, 150.0, 0]], [R, R])
+    lmp.command("pair_style tunica jkr")
+    lmp.command(f"pair_coeff * * {E} {E} {GAMMA} {GAMMA}")
+    lmp.command("run 0 post no")
+    table = tmp_path / "jkr.table"
+    lmp.command(f"pair_write 1 1 40 r 40.0 79.0 {table} JKR")
+    rows = np.loadtxt(table, skiprows=5)
+    x, u, f = rows[:, 1], rows[:, 2], rows[:, 3]
+    inside = x <= 2 * R
+    fref, uref = ref.jkr(x[inside], R, R, E, GAMMA)
+    np.testing.assert_allclose(f[inside], fref, rtol=1e-8)  # pair_write writes the force
+    assert np.all(f[~inside] == 0.0)

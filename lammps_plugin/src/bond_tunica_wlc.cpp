@@ -241,6 +241,7 @@ void BondTunicaWLC::coeff(int narg, char **arg)
       error->all(FLERR, "bond_coeff {}: {} = {} must exceed 1 (lmax is a ratio to Ri + Rj and "
                         "bonded cells start touching, at ratio 1)", arg[0], names[k], v[k]);
 
+  check_start = 1;    // new coefficients: check the bonds against lmax at the next run
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
     kbt_c[i] = v[0];
@@ -265,7 +266,6 @@ void BondTunicaWLC::init_style()
   xref_index = any_aniso ? Tunica::find_reference(lmp, "bond tunica/wlc")
                          : Tunica::find_reference_optional(lmp);
   if (xref_index >= 0) Tunica::record_reference_box(lmp, frame);
-  check_start = 1;
   wcache_calls = -1;
 }
 

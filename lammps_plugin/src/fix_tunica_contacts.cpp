@@ -10,16 +10,17 @@
 using namespace LAMMPS_NS;
 
 FixTunicaContacts::FixTunicaContacts(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), npartner(nullptr), partner(nullptr), initialized(0), nmax_new(0),
+    Fix(lmp, narg, arg), npartner(nullptr), partner(nullptr), initialized(0), nmax_grown(0),
+    nmax_new(0),
     nnew(nullptr), partner_new(nullptr)
 {
   restart_global = 1;
   restart_peratom = 1;
+  create_attribute = 1;    // atoms created later (create_atoms, read_data add) start empty
   maxexchange = 1 + MAXCONTACT;
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
-  for (int i = 0; i < atom->nlocal; i++) npartner[i] = 0;
 }
 
 FixTunicaContacts::~FixTunicaContacts()
@@ -38,6 +39,9 @@ void FixTunicaContacts::grow_arrays(int nmax)
 {
   memory->grow(npartner, nmax, "tunica/contacts:npartner");
   memory->grow(partner, nmax, MAXCONTACT, "tunica/contacts:partner");
+  // new slots hold no contacts until an atom is put there
+  for (int i = nmax_grown; i < nmax; i++) npartner[i] = 0;
+  nmax_grown = nmax;
 }
 
 void FixTunicaContacts::copy_arrays(int i, int j, int /*delflag*/)

@@ -52,6 +52,7 @@ class FixTunicaContacts : public Fix {
   int initialized;        // 0 until the first force evaluation has set the state
 
  private:
+  int nmax_grown;    // slots of npartner set so far
   int nmax_new;
   int *nnew;
   tagint **partner_new;

@@ -338,6 +338,12 @@ void PairTunica::settings(int narg, char **arg)
   }
   model = newmodel;
   wlc_dynamic = newwlc;
+  no_virial_fdotr_compute = 0;    // set again by init_style for jkr
+  // a redefined jkr style starts from the geometric contact rule again
+  if (model == JKR) {
+    auto state = dynamic_cast<FixTunicaContacts *>(modify->get_fix_by_id("TUNICA_CONTACTS"));
+    if (state) state->initialized = 0;
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -461,6 +467,9 @@ void PairTunica::init_style()
   }
 
   if (model == JKR) {
+    if (!atom->tag_enable)
+      error->all(FLERR, "pair tunica jkr needs atom IDs (atom_modify id yes) for its contact "
+                        "state");
     if (wlc_dynamic)
       error->all(FLERR, "pair_style tunica jkr: 'wlc yes' is not available with the JKR model");
     neighbor->add_request(this, NeighConst::REQ_NEWTON_OFF);
@@ -588,10 +597,10 @@ double PairTunica::single(int i, int j, int itype, int jtype, double rsq, double
   bool contact = false;
   if (model == JKR) {
     const double radsum = radi + radj, d = radsum - r;
-    if (contacts && i < atom->nlocal && contacts->initialized) {
-      contact = contacts->in_contact(i, atom->tag[j]) &&
-          d >= jkr_dcr(radi * radj / radsum, interpolate(c.rep_c, c.rep_x, wcirc),
-                       interpolate(c.gam_c, c.gam_x, wcirc));
+    if (contacts && i < atom->nlocal && contacts->initialized &&
+        contacts->in_contact(i, atom->tag[j])) {
+      contact = d >= jkr_dcr(radi * radj / radsum, interpolate(c.rep_c, c.rep_x, wcirc),
+                             interpolate(c.gam_c, c.gam_x, wcirc));
     } else {
       contact = d >= 0.0;
     }

@@ -100,6 +100,13 @@ int find_reference(LAMMPS *lmp, const char *style)
   if (flag != 1 || cols != 3)
     lmp->error->all(FLERR, "{}: per-atom property xref must be a double array with 3 columns "
                            "(d2_xref 3)", style);
+  // ghost atoms need their owner's reference position for pairs across ranks and boundaries
+  int gflag, gcols, ghost;
+  lmp->atom->find_custom_ghost("xref", gflag, gcols, ghost);
+  if (!ghost)
+    lmp->error->all(FLERR, "{}: the reference positions must reach ghost atoms: define them "
+                           "with 'fix Reference all property/atom d2_xref 3 i_layer ghost yes'",
+                    style);
   return index;
 }
 
