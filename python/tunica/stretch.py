@@ -8,6 +8,13 @@ settings therefore give the same curve::
     lmp -in inputs/stretch_circ.in -var ftol 1 -var out results/c       # from the shell
     run_stretch(StretchConfig(ftol=1, out="results/c"))                  # the same, in Python
 
+Any model file of ``inputs/params/`` works with the same decks, with or without wlc bonds; e.g.
+the paper's section 4.1 JKR model (adhesive contact alone), stretched until it ruptures::
+
+    lmp -in inputs/stretch_circ.in -var model inputs/params/jkr_sec41.in -var outdir results/jkr
+    res = run_stretch(StretchConfig(model="inputs/params/jkr_sec41.in", outdir="results/jkr"))
+    res.status, res.lambda_rupture, res.lambda_peak, res.sigma_peak, res.n_broken
+
 Every field of :class:`StretchConfig` left at ``None`` keeps the deck's default (documented in
 the decks), so ``StretchConfig()`` is exactly ``lmp -in inputs/stretch_circ.in``; a field that is
 set is passed to the deck as ``-var NAME VALUE``.
@@ -48,11 +55,15 @@ PREDICTORS = ("affine", "secant")
 #: columns of ``<out>.dat`` (see inputs/include/uniaxial_stretch.in) -> StretchResult fields
 COLUMNS = ("k", "lam", "force", "area", "sigma", "sigma_nom", "lambda_c", "lambda_x",
            "lambda_r", "J", "n_beyond", "z_max", "iters", "tries", "fmax", "converged",
-           "wall", "wall_total")
+           "wall", "wall_total", "n_contacts", "n_broken")
 DAT_NAMES = ("k", "lambda", "F_nN", "A_um2", "sigma_kPa", "sigma_nom_kPa", "lambda_c",
              "lambda_x", "lambda_r", "J", "n_beyond", "z_max", "iters", "tries", "fmax_nN",
-             "converged", "wall_s", "wall_total_s")
-INT_COLUMNS = ("k", "n_beyond", "iters", "tries", "converged")
+             "converged", "wall_s", "wall_total_s", "n_contacts", "n_broken")
+INT_COLUMNS = ("k", "n_beyond", "iters", "tries", "converged", "n_contacts", "n_broken")
+#: the columns of .dat files written before n_contacts and n_broken were appended; such rows are
+#: read with n_contacts = n_broken = -1 (unknown)
+LEGACY_NCOLUMNS = 18
+STATUSES = ("finished", "locked", "ruptured", "not_converged", "running")
 MARKER = "@minimize "
 CRITERION = "Stopping criterion = "
 
@@ -94,7 +105,13 @@ class StretchConfig:
     predictor : str
         'affine' or 'secant' start of each increment's minimisation.
     zstop : float
-        Stop once a bond has z = x / lmax above this.
+        Stop once a bond has z = x / lmax above this (models with wlc bonds).
+    rupture_drop : float
+        Stop as ruptured once the reaction force falls below this fraction of its largest value
+        so far (0 <= rupture_drop < 1; 0: never). [0.5]
+    wlc_bonds : bool
+        Whether the model has wlc bonds (compute tunica/wlc, locking). [detected from the
+        model's bond style: tunica/wlc or hybrid]
     min_style, linesearch, dmax, etol, ftol, maxiter, maxeval, retries :
         Minimiser settings (inputs/include/minimizer.in); ftol in nN on the largest force
         component.
@@ -129,6 +146,8 @@ class StretchConfig:
     slab: float | None = None
     predictor: str | None = None
     zstop: float | None = None
+    rupture_drop: float | None = None
+    wlc_bonds: bool | None = None
     min_style: str | None = None
     linesearch: str | None = None
     dmax: float | None = None
@@ -162,6 +181,8 @@ class StretchConfig:
                 raise ValueError(f"{name} = {v!r} must be a positive number")
         if self.lambda_max is not None and not float(self.lambda_max) >= 1.0:
             raise ValueError(f"lambda_max = {self.lambda_max!r} must be >= 1")
+        if self.rupture_drop is not None and not 0.0 <= float(self.rupture_drop) < 1.0:
+            raise ValueError(f"rupture_drop = {self.rupture_drop!r} must be in [0, 1)")
 
     def deck(self) -> Path:
         """The deck this configuration runs."""
@@ -178,7 +199,7 @@ class StretchConfig:
             if v is None:
                 continue
             if isinstance(v, bool):
-                v = "yes" if v else "no"
+                v = ("1" if v else "0") if f.name == "wlc_bonds" else ("yes" if v else "no")
             out[f.name] = _format(v)
         out["inputs"] = str(find_inputs(self.inputs_dir))
         out["out"] = str(self.output_prefix())
@@ -253,13 +274,19 @@ class StretchResult:
         one along the pull equals lam
     J : lambda_c lambda_x lambda_r
     n_beyond : bonds past the wlc continuation threshold zcont;  z_max : largest x / lmax
+        (0 and nan for a model without wlc bonds, e.g. JKR)
     iters, tries : minimiser iterations (all tries) and minimize calls of the increment
     fmax : largest force component at the end [nN];  converged : fmax <= ftol
     wall, wall_total : wall time of the increment and since the deck started [s]
+    n_contacts : pairs in contact (compute pair tunica [1]: repulsive contacts, or JKR adhesive
+        contacts); n_broken : JKR contacts that separated since increment 0 (0 for the other
+        models). Both -1 when unknown (pair style not tunica, or a .dat file from before these
+        columns existed)
     criterion : the minimiser's stopping criterion of the increment's last try (from the log;
         '' if unknown)
     relax_criterion : stopping criterion of the relaxation's last try
-    status : 'finished', 'locked', 'not_converged', or 'running' (interrupted / in progress)
+    status : 'finished', 'locked', 'ruptured', 'not_converged', or 'running' (interrupted / in
+        progress)
     header : the comment lines of the .dat file
     out : output prefix
     """
@@ -282,6 +309,8 @@ class StretchResult:
     converged: np.ndarray
     wall: np.ndarray
     wall_total: np.ndarray
+    n_contacts: np.ndarray
+    n_broken: np.ndarray
     criterion: np.ndarray
     relax_criterion: str = ""
     status: str = "running"
@@ -314,6 +343,34 @@ class StretchResult:
             return float(self.lam[0])
         z0, z1 = self.z_max[i - 1], self.z_max[i]
         return float(self.lam[i - 1] + (z - z0) / (z1 - z0) * (self.lam[i] - self.lam[i - 1]))
+
+    @property
+    def has_wlc_bonds(self) -> bool:
+        """Whether the model had wlc bonds (z_max is nan throughout without them)."""
+        return bool(len(self.z_max)) and bool(np.all(np.isfinite(self.z_max)))
+
+    @property
+    def k_peak(self) -> int:
+        """Index of the increment with the largest reaction force (0 for an empty curve)."""
+        return int(np.argmax(self.force)) if len(self) else 0
+
+    @property
+    def lambda_peak(self) -> float:
+        """Stretch at the largest reaction force (the ultimate stretch of a sample that
+        ruptured)."""
+        return float(self.lam[self.k_peak]) if len(self) else math.nan
+
+    @property
+    def sigma_peak(self) -> float:
+        """Largest stress sigma = F / A of the curve [kPa]."""
+        return float(np.max(self.sigma)) if len(self) else math.nan
+
+    @property
+    def lambda_rupture(self) -> float:
+        """Stretch at rupture: that of the last increment of a run that stopped as 'ruptured'
+        (the first increment whose force fell below rupture_drop times the peak force, see
+        inputs/include/uniaxial_stretch.in); nan for any other status."""
+        return float(self.lam[-1]) if self.status == "ruptured" and len(self) else math.nan
 
     @property
     def lambda_lock(self) -> float:
@@ -368,7 +425,9 @@ def parse_log(path: str | os.PathLike) -> dict[str, list[str]]:
 
 
 def read_dat(path: str | os.PathLike) -> tuple[list[str], np.ndarray, str]:
-    """Header lines, data table (rows x 18) and status of a deck's ``.dat`` file."""
+    """Header lines, data table (rows x len(COLUMNS)) and status of a deck's ``.dat`` file.
+
+    Rows of the older 18-column layout (before n_contacts and n_broken) get -1 in those."""
     header, rows, status = [], [], "running"
     with open(path) as f:
         for line in f:
@@ -383,6 +442,8 @@ def read_dat(path: str | os.PathLike) -> tuple[list[str], np.ndarray, str]:
             vals = line.split()
             if len(vals) == len(COLUMNS):
                 rows.append([float(v) for v in vals])
+            elif len(vals) == LEGACY_NCOLUMNS:
+                rows.append([float(v) for v in vals] + [-1.0] * (len(COLUMNS) - len(vals)))
     table = np.array(rows, dtype=float).reshape(-1, len(COLUMNS))
     return header, table, status
 
@@ -417,7 +478,8 @@ def _default_lattice_cmd() -> str | None:
 
 def _print_row(row: dict[str, float]) -> None:
     print(f"  k={int(row['k']):3d}  lambda={row['lam']:.4f}  sigma={row['sigma']:.6g} kPa  "
-          f"J={row['J']:.4f}  z_max={row['z_max']:.4f}  iters={int(row['iters'])}  "
+          f"J={row['J']:.4f}  z_max={row['z_max']:.4f}  contacts={int(row['n_contacts'])}  "
+          f"broken={int(row['n_broken'])}  iters={int(row['iters'])}  tries={int(row['tries'])}  "
           f"wall={row['wall']:.1f} s", flush=True)
 
 

@@ -1,0 +1,168 @@
+"""The stretch decks with the paper's section 4.1 JKR model (inputs/params/jkr_sec41.in: JKR
+adhesive contact alone, no wlc bonds), stretched until the sample ruptures; on the small sample
+of test_stretch.py (600 x 400 x 150 um, 90 cells: well under a second per run)."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from test_stretch import INPUTS, SMALL, lmp_command, run_deck, run_python
+from tunica import stretch
+from tunica.stretch import StretchConfig, load_result, read_dat
+
+JKR = str(INPUTS / "params" / "jkr_sec41.in")
+# ftol 1e-2 nN: tight against the JKR forces (F_cr = 3 pi gamma Rt = 1.3e5 nN), still fast
+SETTINGS = dict(model=JKR, ftol=1e-2, dlambda=0.02, lambda_max=1.4)
+
+
+@pytest.fixture(scope="module")
+def tmp(tmp_path_factory) -> Path:
+    return tmp_path_factory.mktemp("stretch_jkr")
+
+
+@pytest.fixture(scope="module")
+def jkr(tmp):
+    return run_deck(tmp, "jkr", **SMALL, **SETTINGS)
+
+
+@pytest.fixture(scope="module")
+def jkr_py(tmp, jkr):
+    return run_python(tmp, "jkr_py", **SMALL, **SETTINGS)
+
+
+# --------------------------------------------------------------------------------------------
+def test_relaxed_jkr_lattice(tmp, jkr):
+    """relaxation contracts the lattice (JKR equilibrium at d = 2.57 |d_cr| > 0) and keeps every
+    contact of the generated lattice; the relaxed sample is stress free"""
+    assert jkr.relax_criterion == "force tolerance"
+    assert abs(jkr.sigma[0]) < 0.1
+    assert jkr.n_contacts[0] > 0 and jkr.n_broken[0] == 0
+    text = (tmp / "jkr.log").read_text()
+    assert "wlc bonds 0, pair tunica 1" in text
+    assert "0 separated)" in text  # relax: no contact lost
+    # the model file's stretch defaults: affine predictor (lambda_max is given here)
+    assert any("predictor affine" in h for h in jkr.header), jkr.header
+
+
+def test_ruptures(tmp, jkr):
+    """status ruptured, with the STOP line, the stretch at rupture, and the force criterion"""
+    assert jkr.status == "ruptured"
+    text = (tmp / "jkr.log").read_text()
+    assert f"STOP: ruptured at lambda = {jkr.lam[-1]:.4f}" in text
+    assert 1.1 < jkr.lambda_rupture < 1.4
+    assert jkr.lambda_rupture == jkr.lam[-1]
+    # the criterion: the last force is below rupture_drop (0.5) x the largest one before it,
+    # and no earlier increment met it
+    assert jkr.force[-1] < 0.5 * jkr.force[:-1].max()
+    for i in range(2, len(jkr) - 1):
+        assert jkr.force[i] >= 0.5 * jkr.force[1:i].max()
+    assert jkr.k_peak < len(jkr) - 1
+    assert jkr.lambda_peak < jkr.lambda_rupture
+    assert jkr.sigma_peak == pytest.approx(jkr.sigma.max())
+    # the stress rises up to the peak
+    assert np.all(np.diff(jkr.sigma[: jkr.k_peak + 1]) > 0)
+
+
+def test_contacts_break(jkr):
+    """n_broken starts at 0, never decreases, and has risen by the rupture"""
+    assert jkr.n_broken[0] == 0
+    assert np.all(np.diff(jkr.n_broken) >= 0)
+    assert jkr.n_broken[-1] > jkr.n_broken[jkr.k_peak] >= 0
+    assert np.all(jkr.n_contacts > 0)
+
+
+def test_no_nan_and_no_wlc_columns(jkr):
+    """same column layout as the wmlc models: n_beyond 0 and z_max nan (no wlc bonds)"""
+    for name in stretch.COLUMNS:
+        if name == "z_max":
+            continue
+        assert np.all(np.isfinite(getattr(jkr, name))), name
+    assert np.all(jkr.n_beyond == 0)
+    assert np.all(np.isnan(jkr.z_max))
+    assert not jkr.has_wlc_bonds
+    assert math.isnan(jkr.lambda_lock)
+    np.testing.assert_allclose(jkr.sigma, jkr.force / jkr.area, rtol=1e-12)
+    np.testing.assert_allclose(jkr.lambda_c, jkr.lam, rtol=1e-12)
+
+
+def test_every_increment_converges(jkr, jkr_py):
+    """the deck's check (fmax <= ftol after at most 1 + retries minimize calls) holds at every
+    increment, including those where contacts separate"""
+    for res in (jkr, jkr_py):
+        assert np.all(res.converged == 1)
+        assert np.all(res.fmax <= 1e-2)
+
+
+def test_python_run_identical(jkr, jkr_py):
+    assert jkr_py.status == "ruptured" and len(jkr_py) == len(jkr)
+    for name in stretch.COLUMNS:
+        if name in ("wall", "wall_total"):
+            continue
+        a, b = getattr(jkr, name), getattr(jkr_py, name)
+        scale = np.abs(a[np.isfinite(a)]).max(initial=0.0)
+        np.testing.assert_allclose(b, a, rtol=1e-10, atol=1e-10 * max(scale, 1e-300),
+                                   err_msg=name)  # z_max: nan in both
+
+
+def test_axial_ruptures(tmp):
+    ax = run_deck(tmp, "jkr_axial", direction="axial", **SMALL, **SETTINGS)
+    assert ax.status == "ruptured" and ax.direction == "axial"
+    assert 1.0 < ax.lambda_rupture < 1.4
+    assert ax.n_broken[-1] > 0
+    assert np.all(ax.converged == 1)
+    np.testing.assert_allclose(ax.lambda_x, ax.lam, rtol=1e-12)
+
+
+def test_rupture_check_off_runs_to_lambda_max(tmp):
+    """rupture_drop 0: no rupture stop; the run goes on past the force drop to lambda_max, along
+    the same path up to it"""
+    res = run_deck(tmp, "jkr_nodrop", **SMALL, **{**SETTINGS, "lambda_max": 1.3},
+                   rupture_drop=0.0)
+    assert res.status == "finished"
+    assert res.lam[-1] == pytest.approx(1.3)
+    after = res.force[res.k_peak + 1:]
+    assert len(after) and after.min() < 0.5 * res.force.max()
+
+
+def test_wmlc_columns(tmp):
+    """the wmlc model keeps its wlc columns; n_contacts counts repulsive contacts and n_broken
+    stays 0"""
+    res = run_python(tmp, "wmlc", **SMALL, ftol=1e-2, lambda_max=1.06)
+    assert res.status == "finished" and res.has_wlc_bonds
+    assert np.all(np.isfinite(res.z_max)) and res.z_max[-1] > 0.7
+    assert np.all(res.n_broken == 0) and np.all(res.n_contacts > 0)
+    assert math.isnan(res.lambda_rupture)
+
+
+def test_reads_legacy_dat(tmp, jkr):
+    """a .dat file of the 18-column layout (before n_contacts, n_broken) still loads"""
+    src = (tmp / "jkr.dat").read_text().splitlines()
+    lines = [" ".join(ln.split()[:18]) if not ln.startswith("#") else ln for ln in src]
+    (tmp / "legacy.dat").write_text("\n".join(lines) + "\n")
+    _, table, status = read_dat(tmp / "legacy.dat")
+    assert table.shape == (len(jkr), len(stretch.COLUMNS)) and status == "ruptured"
+    old = load_result(tmp / "legacy")
+    np.testing.assert_array_equal(old.sigma, jkr.sigma)
+    assert np.all(old.n_contacts == -1) and np.all(old.n_broken == -1)
+
+
+def test_config_rupture_drop_and_wlc_bonds():
+    with pytest.raises(ValueError, match="rupture_drop"):
+        StretchConfig(rupture_drop=1.0).validate()
+    v = StretchConfig(rupture_drop=0.25, wlc_bonds=False, inputs_dir=INPUTS).variables()
+    assert v["rupture_drop"] == "0.25" and v["wlc_bonds"] == "0"
+    assert "rupture_drop" not in StretchConfig(inputs_dir=INPUTS).variables()
+
+
+def test_deck_rejects_bad_rupture_drop(tmp):
+    cfg = StretchConfig(out=str(tmp / "bad"), datadir=str(tmp / "data"), inputs_dir=INPUTS,
+                        **SMALL, model=JKR, rupture_drop=1.5)
+    proc = subprocess.run(lmp_command() + ["-in", str(cfg.deck()), "-log", "none", "-nocite"]
+                          + cfg.cmdargs(), capture_output=True, text=True, cwd=tmp, timeout=120)
+    assert proc.returncode != 0
+    assert "rupture_drop = 1.5 must be in [0, 1)" in proc.stdout
