@@ -94,20 +94,27 @@ def curve_of(result: StretchResult) -> experiment.Curve:
     return experiment.Curve(result.lam, result.sigma, f"model, {result.direction}")
 
 
-def stress_stretch_figure(results: list[StretchResult], reference: experiment.Curve | None,
-                          path: str | Path) -> Path:
-    """Write the stress-stretch figure (model curves, reference and Demiray fit) to `path`."""
+def stress_stretch_figure_of(curves: list[experiment.Curve], reference: experiment.Curve | None,
+                             path: str | Path, title: str = "") -> Path:
+    """Write a stress-stretch figure of model curves, the reference and the Demiray fit."""
     from .plotting import plot_stress_stretch
 
     refs = [reference] if reference is not None else []
     if reference is None or "Demiray" not in reference.label:
         refs.append(experiment.demiray_curve())
-    ax = plot_stress_stretch([curve_of(r) for r in results], refs)
-    models = sorted({model_name(r) for r in results})
-    ax.set_title("uniaxial stretch, model " + ", ".join(models), fontsize=8)
+    ax = plot_stress_stretch(curves, refs)
+    ax.set_title(title, fontsize=8)
     path = Path(path)
     ax.get_figure().savefig(path, dpi=150)
     return path
+
+
+def stress_stretch_figure(results: list[StretchResult], reference: experiment.Curve | None,
+                          path: str | Path) -> Path:
+    """Write the stress-stretch figure of stretch runs to `path`."""
+    models = sorted({model_name(r) for r in results})
+    return stress_stretch_figure_of([curve_of(r) for r in results], reference, path,
+                                    "uniaxial stretch, model " + ", ".join(models))
 
 
 PULL_COLUMN = {"circumferential": "c_stress[2]", "axial": "c_stress[1]"}
@@ -115,7 +122,8 @@ PULL_COLUMN = {"circumferential": "c_stress[2]", "axial": "c_stress[1]"}
 
 def sample_figure(dump: str | Path, direction: str, path: str | Path) -> Path:
     """Picture of the stretched strip (x-y plane, paper Fig. 4) coloured by each cell's
-    stress along the pull, -S_pull / V_cell [kPa], from a dump with the columns
+    stress along the pull, S_pull / V_cell [kPa] (tension > 0; LAMMPS's per-atom stress is
+    the negative of the per-atom pressure times volume), from a dump with the columns
     ``id radius x y z c_stress[1] c_stress[2] c_stress[3]`` (compute stress/atom of the pair
     and bond forces: the projection of the cell-cell forces on the pull direction)."""
     from .plotting import plot_sample
@@ -126,11 +134,12 @@ def sample_figure(dump: str | Path, direction: str, path: str | Path) -> Path:
     if key not in cols:
         raise ValueError(f"{dump}: no column {key} (needs compute stress/atom as c_stress)")
     volume = 4.0 / 3.0 * np.pi * cols["radius"] ** 3
-    stress = -cols[key] / volume
+    stress = cols[key] / volume
     positions = np.column_stack([cols["x"], cols["y"], cols["z"]])
     ax = plot_sample(positions, stress, plane="xy", radius=float(cols["radius"].max()),
-                     label=f"cell stress along the pull ({direction}) [kPa]")
-    ax.set_title(f"{direction} stretch, last increment: x axial, y circumferential", fontsize=8)
+                     label="stress along the pull [kPa]")
+    ax.set_title(f"{direction} stretch, last increment (tension > 0): x axial, y circumferential",
+                 fontsize=8)
     path = Path(path)
     ax.get_figure().savefig(path, dpi=150)
     return path
