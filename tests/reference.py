@@ -1,6 +1,6 @@
 """Independent numpy/scipy reference implementation of the tunica media force laws.
 
-Written directly from /work/shared/MODEL.md (sections 2-4), which specifies the model of
+Written directly from the project specification shared/MODEL.md (sections 2-4), which specifies the model of
 Melnikova, Svitenkov, Hose, Hoekstra, "A cell-based mechanical model of coronary artery tunica
 media", J. R. Soc. Interface 2017. This module does not import or share code with the LAMMPS
 plugin (lammps_plugin/) or the `tunica` package. Tests use it to check the plugin.

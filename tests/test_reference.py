@@ -1,6 +1,6 @@
 """Self-consistency and paper checks of tests/reference.py (pure numpy/scipy, seconds).
 
-Paper: Melnikova et al., J. R. Soc. Interface 2017; specification: /work/shared/MODEL.md.
+Paper: Melnikova et al., J. R. Soc. Interface 2017; specification: the project specification shared/MODEL.md.
 Units micro (um, nN, nN um, kPa).
 """
 
