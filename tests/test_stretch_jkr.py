@@ -63,7 +63,7 @@ def test_ruptures(tmp, jkr):
         assert jkr.force[i] >= 0.5 * jkr.force[1:i].max()
     assert jkr.k_peak < len(jkr) - 1
     assert jkr.lambda_peak < jkr.lambda_rupture
-    assert jkr.sigma_peak == pytest.approx(jkr.sigma.max())
+    assert jkr.sigma_peak == jkr.sigma[jkr.k_peak] == pytest.approx(jkr.sigma.max())
     # the stress rises up to the peak
     assert np.all(np.diff(jkr.sigma[: jkr.k_peak + 1]) > 0)
 
@@ -107,6 +107,17 @@ def test_python_run_identical(jkr, jkr_py):
         scale = np.abs(a[np.isfinite(a)]).max(initial=0.0)
         np.testing.assert_allclose(b, a, rtol=1e-10, atol=1e-10 * max(scale, 1e-300),
                                    err_msg=name)  # z_max: nan in both
+
+
+@pytest.mark.mpi
+def test_mpi_matches_serial(tmp, jkr):
+    """mpiexec -n 2: the contact state lives with the atoms across ranks; the same rupture"""
+    par = run_deck(tmp, "jkr_mpi", nprocs=2, **SMALL, **SETTINGS)
+    assert par.status == "ruptured" and len(par) == len(jkr)
+    assert par.lambda_rupture == pytest.approx(jkr.lambda_rupture, abs=1e-9)
+    np.testing.assert_array_equal(par.n_broken, jkr.n_broken)
+    np.testing.assert_array_equal(par.n_contacts, jkr.n_contacts)
+    np.testing.assert_allclose(par.sigma[1:], jkr.sigma[1:], rtol=1e-6)
 
 
 def test_axial_ruptures(tmp):

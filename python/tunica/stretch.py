@@ -99,11 +99,13 @@ class StretchConfig:
         Lattice generator command. [tunica-lattice; run_stretch passes
         "<python> -m tunica.cli_lattice" when tunica-lattice is not on PATH]
     dlambda, lambda_max : float
-        Stretch increment and last stretch. [see inputs/include/uniaxial_stretch.in]
+        Stretch increment and last stretch. [see inputs/include/uniaxial_stretch.in; the JKR
+        model files set lambda_max 2.0]
     grip, slab : float
         Grip depth and thickness of the mid-length slab [um]. [100, 4R]
     predictor : str
-        'affine' or 'secant' start of each increment's minimisation.
+        'affine' or 'secant' start of each increment's minimisation. [secant; affine with the
+        JKR model files]
     zstop : float
         Stop once a bond has z = x / lmax above this (models with wlc bonds).
     rupture_drop : float
@@ -362,8 +364,10 @@ class StretchResult:
 
     @property
     def sigma_peak(self) -> float:
-        """Largest stress sigma = F / A of the curve [kPa]."""
-        return float(np.max(self.sigma)) if len(self) else math.nan
+        """Stress sigma = F / A at the largest reaction force [kPa] (the deck's "peak" in its
+        rupture message). Past the peak of a JKR strip sigma can rise again while F falls (the
+        mid-length section narrows); ``sigma.max()`` is then larger."""
+        return float(self.sigma[self.k_peak]) if len(self) else math.nan
 
     @property
     def lambda_rupture(self) -> float:
