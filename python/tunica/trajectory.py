@@ -8,7 +8,6 @@ section, and :func:`read_cells` reads radii, reference positions and layers dire
 
 from __future__ import annotations
 
-import gzip
 import os
 import tempfile
 from dataclasses import dataclass
@@ -17,22 +16,19 @@ from pathlib import Path
 import numpy as np
 from MDAnalysis.analysis.base import AnalysisBase
 
+from .lattice import _open_text
+
 ATOM_STYLE = "id resid type diameter density x y z"  # bpm/sphere, for MDAnalysis
 AXES = {"x": 0, "y": 1, "z": 2}
 # paper names of the sample axes of a flat strip (doc/conventions.md)
 PAPER_NAMES = {0: "axial", 1: "circumferential", 2: "radial"}
 
 
-def _open(path: str | os.PathLike):
-    path = str(path)
-    return gzip.open(path, "rt") if path.endswith(".gz") else open(path)
-
-
 def _sections(path: str | os.PathLike) -> dict[str, list[str]]:
     """Body lines of each section of a LAMMPS data file, keyed by the section title."""
     sections: dict[str, list[str]] = {"header": []}
     current = "header"
-    with _open(path) as f:
+    with _open_text(path, "r") as f:
         for line in f:
             text = line.split("#")[0].strip()
             if not text:
@@ -95,7 +91,7 @@ def universe(data: str | os.PathLike, trajectory=None, **kwargs):
     kwargs.setdefault("to_guess", ())  # bpm/sphere data files carry densities, no masses
     text = []
     skip = False
-    with _open(data) as f:
+    with _open_text(data, "r") as f:
         for line in f:
             title = line.split("#")[0].strip()
             if title and title[0].isalpha():
@@ -188,7 +184,7 @@ class StretchAnalysis(AnalysisBase):
 def read_dump(path: str | os.PathLike) -> dict[str, np.ndarray]:
     """The last snapshot of a LAMMPS text dump (``dump custom`` / ``write_dump``) as columns
     keyed by their names in the ``ITEM: ATOMS`` line, sorted by atom ID when ``id`` is one."""
-    with _open(path) as f:
+    with _open_text(path, "r") as f:
         lines = f.read().splitlines()
     starts = [k for k, line in enumerate(lines) if line.startswith("ITEM: ATOMS")]
     if not starts:
