@@ -29,7 +29,8 @@ message(STATUS "LAMMPS wheel: ${LAMMPS_PYDIR}; MPICH: ${MPICH_PREFIX}")
 
 add_library(tunicaplugin MODULE
   src/tunica_plugin.cpp src/pair_tunica.cpp src/bond_tunica_wlc.cpp
-  src/compute_tunica_wlc.cpp src/fix_tunica_contacts.cpp src/tunica_frame.cpp)
+  src/compute_tunica_wlc.cpp src/fix_tunica_contacts.cpp src/tunica_frame.cpp
+  src/tunica_command.cpp)
 # LAMMPS loads only files named *plugin.so from LAMMPS_PLUGIN_PATH. Only the registration
 # function is exported, so a second build loaded into the same process cannot mix with this one
 set_target_properties(tunicaplugin PROPERTIES PREFIX "" SUFFIX ".so"
@@ -51,3 +52,5 @@ set_target_properties(tunicalaws PROPERTIES PREFIX "lib" SUFFIX ".so")
 target_compile_options(tunicalaws PRIVATE -O2 -Wall -Wextra)
 
 install(TARGETS tunicaplugin tunicalaws LIBRARY DESTINATION tunica)
+# the decks and include files ship with the package, next to the plugin (tunica_inputs)
+install(DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/../inputs/" DESTINATION tunica/inputs)

@@ -7,16 +7,17 @@ import pytest
 
 import reference as ref
 from conftest import setup_cells
-from test_laws_capi import laws  # noqa: F401  (fixture)
+from support import Laws
 
 R = 36.0
 
 
-def test_taylor_error_at_most_2_4_percent(laws):  # noqa: F811
+def test_taylor_error_at_most_2_4_percent():
+    laws = Laws()
     rt = R / 2
     d = np.linspace(1e-4, 0.6, 2001) * rt
-    exact = np.array([laws("neohookean", 2 * R - dd, R, R, 1.0, 0.9)[0] for dd in d])
-    taylor = np.array([laws("taylor", 2 * R - dd, R, R, 1.0)[0] for dd in d])
+    exact = np.array([laws("neohookean", 2 * R - dd, R, R, 1.0)[0] for dd in d])
+    taylor = np.array([laws("neohookean/taylor", 2 * R - dd, R, R, 1.0)[0] for dd in d])
     err = np.abs(taylor - exact) / exact
     assert err.max() <= 0.0240 + 1e-6
     assert err.argmax() == len(d) - 1  # largest at d = 0.6 Rt

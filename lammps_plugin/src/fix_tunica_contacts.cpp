@@ -3,21 +3,22 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
-#include "memory.h"
 
+#include <algorithm>
 #include <cstring>
 
 using namespace LAMMPS_NS;
 
 FixTunicaContacts::FixTunicaContacts(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), npartner(nullptr), partner(nullptr), initialized(0), nmax_grown(0),
-    nmax_new(0),
-    nnew(nullptr), partner_new(nullptr)
+    Fix(lmp, narg, arg), initialized(0), maxlocal(0)
 {
   restart_global = 1;
   restart_peratom = 1;
   create_attribute = 1;    // atoms created later (create_atoms, read_data add) start empty
-  maxexchange = 1 + MAXCONTACT;
+  // the number of contacts per cell is not bounded: Comm asks for maxexchange at every
+  // exchange, end_update() keeps it at what the most connected local cell needs
+  maxexchange_dynamic = 1;
+  maxexchange = 1;
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
@@ -27,52 +28,47 @@ FixTunicaContacts::~FixTunicaContacts()
 {
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
-  memory->destroy(npartner);
-  memory->destroy(partner);
-  memory->destroy(nnew);
-  memory->destroy(partner_new);
 }
 
 int FixTunicaContacts::setmask() { return 0; }
 
 void FixTunicaContacts::grow_arrays(int nmax)
 {
-  memory->grow(npartner, nmax, "tunica/contacts:npartner");
-  memory->grow(partner, nmax, MAXCONTACT, "tunica/contacts:partner");
-  // new slots hold no contacts until an atom is put there
-  for (int i = nmax_grown; i < nmax; i++) npartner[i] = 0;
-  nmax_grown = nmax;
+  partner.resize(nmax);
+  pending.resize(nmax);
 }
 
-void FixTunicaContacts::copy_arrays(int i, int j, int /*delflag*/)
-{
-  npartner[j] = npartner[i];
-  memcpy(partner[j], partner[i], sizeof(tagint) * npartner[i]);
-}
+void FixTunicaContacts::copy_arrays(int i, int j, int /*delflag*/) { partner[j] = partner[i]; }
 
-void FixTunicaContacts::set_arrays(int i) { npartner[i] = 0; }
+void FixTunicaContacts::set_arrays(int i) { partner[i].clear(); }
 
 int FixTunicaContacts::pack_exchange(int i, double *buf)
 {
-  buf[0] = npartner[i];
-  for (int k = 0; k < npartner[i]; k++) buf[k + 1] = ubuf(partner[i][k]).d;
-  return npartner[i] + 1;
+  const int n = partner[i].size();
+  buf[0] = n;
+  for (int k = 0; k < n; k++) buf[k + 1] = ubuf(partner[i][k]).d;
+  return n + 1;
 }
 
 int FixTunicaContacts::unpack_exchange(int nlocal, double *buf)
 {
-  npartner[nlocal] = static_cast<int>(buf[0]);
-  for (int k = 0; k < npartner[nlocal]; k++) partner[nlocal][k] = (tagint) ubuf(buf[k + 1]).i;
-  return npartner[nlocal] + 1;
+  const int n = static_cast<int>(buf[0]);
+  auto &p = partner[nlocal];
+  p.resize(n);
+  for (int k = 0; k < n; k++) p[k] = (tagint) ubuf(buf[k + 1]).i;
+  maxlocal = std::max(maxlocal, n);
+  maxexchange = maxlocal + 1;
+  return n + 1;
 }
 
-// restart layout per atom: [n values incl. this one] [npartner] [tags ...]
+// restart layout per atom: [n values incl. this one] [number of contacts] [tags ...]
 int FixTunicaContacts::pack_restart(int i, double *buf)
 {
-  buf[0] = npartner[i] + 2;
-  buf[1] = npartner[i];
-  for (int k = 0; k < npartner[i]; k++) buf[k + 2] = ubuf(partner[i][k]).d;
-  return npartner[i] + 2;
+  const int n = partner[i].size();
+  buf[0] = n + 2;
+  buf[1] = n;
+  for (int k = 0; k < n; k++) buf[k + 2] = ubuf(partner[i][k]).d;
+  return n + 2;
 }
 
 void FixTunicaContacts::unpack_restart(int nlocal, int nth)
@@ -81,12 +77,22 @@ void FixTunicaContacts::unpack_restart(int nlocal, int nth)
   int m = 0;
   for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
   m++;
-  npartner[nlocal] = static_cast<int>(extra[nlocal][m++]);
-  for (int k = 0; k < npartner[nlocal]; k++) partner[nlocal][k] = (tagint) ubuf(extra[nlocal][m++]).i;
+  const int n = static_cast<int>(extra[nlocal][m++]);
+  auto &p = partner[nlocal];
+  p.resize(n);
+  for (int k = 0; k < n; k++) p[k] = (tagint) ubuf(extra[nlocal][m++]).i;
+  maxlocal = std::max(maxlocal, n);
+  maxexchange = maxlocal + 1;
 }
 
-int FixTunicaContacts::size_restart(int nlocal) { return npartner[nlocal] + 2; }
-int FixTunicaContacts::maxsize_restart() { return MAXCONTACT + 2; }
+int FixTunicaContacts::size_restart(int nlocal) { return partner[nlocal].size() + 2; }
+
+int FixTunicaContacts::maxsize_restart()
+{
+  int n = 0;
+  for (int i = 0; i < atom->nlocal; i++) n = std::max(n, (int) partner[i].size());
+  return n + 2;
+}
 
 void FixTunicaContacts::write_restart(FILE *fp)
 {
@@ -101,33 +107,25 @@ void FixTunicaContacts::restart(char *buf) { memcpy(&initialized, buf, sizeof(in
 
 void FixTunicaContacts::begin_update(int nlocal)
 {
-  if (nlocal > nmax_new) {
-    nmax_new = atom->nmax;
-    memory->destroy(nnew);
-    memory->destroy(partner_new);
-    memory->create(nnew, nmax_new, "tunica/contacts:nnew");
-    memory->create(partner_new, nmax_new, MAXCONTACT, "tunica/contacts:partner_new");
-  }
-  for (int i = 0; i < nlocal; i++) nnew[i] = 0;
+  if ((int) pending.size() < nlocal) pending.resize(nlocal);
+  for (int i = 0; i < nlocal; i++) pending[i].clear();
 }
 
 void FixTunicaContacts::end_update(int nlocal)
 {
+  maxlocal = 0;
   for (int i = 0; i < nlocal; i++) {
-    npartner[i] = nnew[i];
-    memcpy(partner[i], partner_new[i], sizeof(tagint) * nnew[i]);
+    partner[i].swap(pending[i]);
+    maxlocal = std::max(maxlocal, (int) partner[i].size());
   }
+  maxexchange = maxlocal + 1;
   initialized = 1;
-}
-
-void FixTunicaContacts::overflow(int i)
-{
-  error->one(FLERR, "pair tunica jkr: atom {} is in contact with more than {} cells",
-             atom->tag[i], MAXCONTACT);
 }
 
 double FixTunicaContacts::memory_usage()
 {
-  return (double) atom->nmax * (sizeof(int) + MAXCONTACT * sizeof(tagint)) +
-      (double) nmax_new * (sizeof(int) + MAXCONTACT * sizeof(tagint));
+  double bytes = 2.0 * partner.size() * sizeof(std::vector<tagint>);
+  for (const auto &p : partner) bytes += p.capacity() * sizeof(tagint);
+  for (const auto &p : pending) bytes += p.capacity() * sizeof(tagint);
+  return bytes;
 }

@@ -1,19 +1,22 @@
-/* Internal fix created by pair tunica jkr: the per-pair JKR contact state, stored per atom as
-   the tags of the cells it is in contact with. It travels with its atom between MPI ranks
-   and into restart files, so the state survives neighbour-list rebuilds, migration and
-   restarts. Not meant to be defined by users. */
+/* Internal fix created by pair tunica for a contact model with a contact state (JKR): the
+   per-pair state, stored per atom as the tags of the cells it is in contact with. It travels
+   with its atom between MPI ranks and into restart files, so the state survives neighbour-list
+   rebuilds, migration and restarts. A cell can be in contact with any number of cells.
+
+   One fix per pair style instance (ID TUNICA_CONTACTS_<instance>), so that two tunica
+   sub-styles of pair_style hybrid keep separate states. Not meant to be defined by users. */
 
 #ifndef LMP_FIX_TUNICA_CONTACTS_H
 #define LMP_FIX_TUNICA_CONTACTS_H
 
 #include "fix.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class FixTunicaContacts : public Fix {
  public:
-  static constexpr int MAXCONTACT = 32;
-
   FixTunicaContacts(class LAMMPS *, int, char **);
   ~FixTunicaContacts() override;
   int setmask() override;
@@ -34,29 +37,20 @@ class FixTunicaContacts : public Fix {
   // state of the pair (i local, partner tag j) before the current force evaluation
   inline bool in_contact(int i, tagint j) const
   {
-    const tagint *p = partner[i];
-    for (int k = 0; k < npartner[i]; k++)
-      if (p[k] == j) return true;
+    for (const tagint t : partner[i])
+      if (t == j) return true;
     return false;
   }
-  void begin_update(int nlocal);              // start collecting the new state
-  inline void mark(int i, tagint j)            // i stays or comes in contact with j
-  {
-    if (nnew[i] >= MAXCONTACT) overflow(i);
-    partner_new[i][nnew[i]++] = j;
-  }
-  void end_update(int nlocal);                 // the new state replaces the old one
+  void begin_update(int nlocal);                                     // collect a new state
+  inline void mark(int i, tagint j) { pending[i].push_back(j); }    // i is in contact with j
+  void end_update(int nlocal);    // the new state replaces the old one
 
-  int *npartner;          // contacts per local atom
-  tagint **partner;       // tags of the contacting cells
-  int initialized;        // 0 until the first force evaluation has set the state
+  int initialized;    // 0 until the first force evaluation has set the state
 
  private:
-  int nmax_grown;    // slots of npartner set so far
-  int nmax_new;
-  int *nnew;
-  tagint **partner_new;
-  void overflow(int i);
+  std::vector<std::vector<tagint>> partner;    // per local atom: tags of its contacts
+  std::vector<std::vector<tagint>> pending;    // the state being collected
+  int maxlocal;                                // most contacts of one local atom
 };
 
 }    // namespace LAMMPS_NS

@@ -2,8 +2,6 @@
 
 #include "fix_tunica_contacts.h"
 
-#include "tunica_laws.h"
-
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -18,22 +16,15 @@
 #include <cstring>
 
 using namespace LAMMPS_NS;
-using namespace TunicaLaws;
-
-static const char *const model_names[PairTunica::NMODELS] = {"hertz", "neohookean",
-                                                             "neohookean/taylor", "pow", "jkr"};
-// name of the repulsion parameter of each model, for error messages and docs
-static const char *const rep_names[PairTunica::NMODELS] = {"E", "C", "C", "k2", "E"};
+using namespace Tunica;
 
 PairTunica::PairTunica(LAMMPS *lmp) : Pair(lmp)
 {
   writedata = 1;
   single_enable = 1;
   restartinfo = 1;
-  model = NEOHOOKEAN;
+  model = find_model("neohookean");
   wlc_dynamic = 0;
-  zcont = 0.95;
-  tguard = 0.9;
   coeffs = nullptr;
   maxrad = nullptr;
   xref_index = -1;
@@ -42,7 +33,7 @@ PairTunica::PairTunica(LAMMPS *lmp) : Pair(lmp)
   nbroken = 0.0;
   // thermo access via compute pair: [1] pairs in contact, [2] pairs on a guard or
   // continuation branch (neo-Hookean pole guard, wlc past zcont, pow near x = 0),
-  // [3] JKR contacts that separated since the pair style was defined (cumulative)
+  // [3] contacts of a history model (JKR) that separated since the style was defined
   nextra = 3;
   pvector = new double[nextra];
   pvector[0] = pvector[1] = pvector[2] = 0.0;
@@ -71,127 +62,106 @@ void PairTunica::allocate()
     maxrad[i] = 0.0;
     for (int j = 0; j < n; j++) {
       setflag[i][j] = 0;
-      memset(&coeffs[i][j], 0, sizeof(Coeff));
+      coeffs[i][j] = Coeff();
     }
   }
 }
 
-/* ---------------------------------------------------------------------- */
-
-template <int MODEL, bool WLC, bool ENERGY>
-inline void PairTunica::pair_force(const Coeff &c, double r, double radi, double radj,
-                                   double wcirc, bool contact, double &fmag, double &energy,
-                                   int &ncontact, int &nbeyond) const
+int PairTunica::nparam() const
 {
-  const double radsum = radi + radj;
-  fmag = 0.0;
-  energy = 0.0;
-  if (MODEL == POW) {
-    const double xc = c.cut_ratio * radsum;
-    if (r < xc) {
-      const ForceEnergy fe = power_law<ENERGY>(r, xc, interpolate(c.rep_c, c.rep_x, wcirc));
-      fmag = fe.f;
-      energy = fe.u;
-      ++ncontact;
-      if (fe.beyond) ++nbeyond;
-    }
-  } else if (MODEL == JKR) {
-    if (contact) {
-      const double rt = radi * radj / radsum;
-      const ForceEnergy fe = jkr<ENERGY>(radsum - r, rt, interpolate(c.rep_c, c.rep_x, wcirc),
-                                         interpolate(c.gam_c, c.gam_x, wcirc));
-      fmag = fe.f;
-      energy = fe.u;
-      ++ncontact;
-    }
-  } else {
-    const double d = radsum - r;
-    if (d > 0.0) {
-      const double rt = radi * radj / radsum;
-      const double p = interpolate(c.rep_c, c.rep_x, wcirc);
-      ForceEnergy fe;
-      if (MODEL == HERTZ) fe = hertz<ENERGY>(d, rt, p);
-      if (MODEL == NEOHOOKEAN) fe = neohookean<ENERGY>(d, rt, p, tguard);
-      if (MODEL == TAYLOR) fe = neohookean_taylor<ENERGY>(d, rt, p);
-      fmag = fe.f;
-      energy = fe.u;
-      ++ncontact;
-      if (fe.beyond) ++nbeyond;
-    }
-  }
-  if (WLC) {
-    const double lmax = interpolate(c.lmax_c, c.lmax_x, wcirc) * radsum;
-    if (r < lmax) {
-      const double kbt = interpolate(c.kbt_c, c.kbt_x, wcirc);
-      const WLCForce fe = wlc<ENERGY>(r, lmax, kbt, zcont);
-      fmag += fe.f;
-      // shift so the energy is continuous (zero) at the range lmax
-      if (ENERGY) energy += fe.u - wlc<true>(lmax, lmax, kbt, zcont).u;
-      if (fe.beyond) ++nbeyond;
-    }
-  }
+  return info().nparam + (wlc_dynamic ? WlcAttraction::nparam : 0);
+}
+
+std::string PairTunica::contact_fix_id() const
+{
+  return "TUNICA_CONTACTS_" + std::to_string(instance_me);
 }
 
 /* ---------------------------------------------------------------------- */
+
+// One pair: the magnitude of the force (> 0 repulsive) and the energy. A model with a contact
+// state (history) is called for pairs in contact only; for the others the contact rule is
+// applied here.
+template <class MODEL, bool WLC, bool ENERGY>
+inline double PairTunica::pair_force(const PairGeometry &g, const Params &q, double &energy,
+                                     int &ncontact, int &nbeyond) const
+{
+  double fmag = 0.0;
+  energy = 0.0;
+  if (MODEL::history || MODEL::in_contact(g, q, false)) {
+    const ForceEnergy fe = MODEL::template force<ENERGY>(g, q, laws);
+    fmag = fe.f;
+    energy = fe.u;
+    ++ncontact;
+    if (fe.beyond) ++nbeyond;
+  }
+  if constexpr (WLC) {
+    bool acts;
+    const TunicaLaws::WLCForce fe =
+        WlcAttraction::force<ENERGY>(g, q.p + MODEL::nparam, laws, acts);
+    if (acts) {
+      fmag += fe.f;
+      if (ENERGY) energy += fe.u;
+      if (fe.beyond) ++nbeyond;
+    }
+  }
+  return fmag;
+}
+
+// the largest centre distance at which the pair interacts (contact model and attraction)
+template <class MODEL, bool WLC>
+inline double PairTunica::pair_range(const Coeff &c, double radi, double radj) const
+{
+  const double range = MODEL::range(c, radi, radj);
+  if constexpr (WLC) return std::max(range, WlcAttraction::range(c, MODEL::nparam, radi, radj));
+  return range;
+}
 
 void PairTunica::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  switch (model) {
-    case HERTZ:
-      dispatch_eval<HERTZ>(eflag, vflag);
-      break;
-    case NEOHOOKEAN:
-      dispatch_eval<NEOHOOKEAN>(eflag, vflag);
-      break;
-    case TAYLOR:
-      dispatch_eval<TAYLOR>(eflag, vflag);
-      break;
-    case POW:
-      dispatch_eval<POW>(eflag, vflag);
-      break;
-    case JKR:
-      dispatch_eval<JKR>(eflag, vflag);
-      break;
-  }
+  with_model(model, [this](auto m) { dispatch_eval<decltype(m)>(); });
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
-template <int MODEL> void PairTunica::dispatch_eval(int eflag, int /*vflag*/)
+template <class MODEL> void PairTunica::dispatch_eval()
 {
-  const int evmode = evflag ? (eflag ? 2 : 1) : 0;
-  const int key = (any_aniso ? 1 : 0) * 6 + (wlc_dynamic ? 1 : 0) * 3 + evmode;
-  switch (key) {
-    case 0: eval<MODEL, false, false, 0>(); break;
-    case 1: eval<MODEL, false, false, 1>(); break;
-    case 2: eval<MODEL, false, false, 2>(); break;
-    case 3: eval<MODEL, false, true, 0>(); break;
-    case 4: eval<MODEL, false, true, 1>(); break;
-    case 5: eval<MODEL, false, true, 2>(); break;
-    case 6: eval<MODEL, true, false, 0>(); break;
-    case 7: eval<MODEL, true, false, 1>(); break;
-    case 8: eval<MODEL, true, false, 2>(); break;
-    case 9: eval<MODEL, true, true, 0>(); break;
-    case 10: eval<MODEL, true, true, 1>(); break;
-    case 11: eval<MODEL, true, true, 2>(); break;
+  const int evmode = evflag ? (eflag_either ? 2 : 1) : 0;
+  // a model with a contact state takes no dynamic wlc (init_style refuses it)
+  const bool wlc = !MODEL::history && wlc_dynamic;
+  auto run = [&](auto aniso, auto w) {
+    constexpr bool A = decltype(aniso)::value, W = decltype(w)::value;
+    if (evmode == 0) eval<MODEL, A, W, 0>();
+    else if (evmode == 1) eval<MODEL, A, W, 1>();
+    else eval<MODEL, A, W, 2>();
+  };
+  using T = std::true_type;
+  using F = std::false_type;
+  if constexpr (MODEL::history) {
+    any_aniso ? run(T(), F()) : run(F(), F());
+  } else {
+    if (any_aniso) wlc ? run(T(), T()) : run(T(), F());
+    else wlc ? run(F(), T()) : run(F(), F());
   }
 }
 
-template <int MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
+template <class MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
 {
+  constexpr bool HISTORY = MODEL::history;
   double **x = atom->x;
   double **f = atom->f;
   const double *const radius = atom->radius;
   const int *const type = atom->type;
   double **xref = ANISO ? atom->darray[xref_index] : nullptr;
   const int nlocal = atom->nlocal;
-  // JKR uses a newton-off list: both ranks of a pair that spans them evaluate it and update
-  // the contact state of their own atom identically, with no communication
-  const int newton_pair = (MODEL == JKR) ? 0 : force->newton_pair;
+  const int np = nparam();
+  // a history model uses a newton-off list: both ranks of a pair that spans them evaluate it
+  // and update the contact state of their own atom identically, with no communication
+  const int newton_pair = HISTORY ? 0 : force->newton_pair;
   const tagint *const tag = atom->tag;
   FixTunicaContacts *const state = contacts;
-  const bool first = (MODEL == JKR) && !state->initialized;
-  if (MODEL == JKR) state->begin_update(nlocal);
+  const bool first = HISTORY && !state->initialized;
+  if (HISTORY) state->begin_update(nlocal);
   double nbroken_now = 0.0;
 
   const int inum = list->inum;
@@ -217,35 +187,31 @@ template <int MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
       const double dely = ytmp - x[j][1];
       const double delz = ztmp - x[j][2];
       const double rsq = delx * delx + dely * dely + delz * delz;
-      const Coeff &c = ci[type[j]];
+      const int jtype = type[j];
       const double radj = radius[j];
-      const double range = c.range_ratio * (radi + radj);
-      if (MODEL != JKR && rsq >= range * range) continue;
-
+      const Coeff &c = ci[jtype];
+      // a history model must see every listed pair, to notice separations
+      if (!HISTORY) {
+        const double range = pair_range<MODEL, WLC>(c, radi, radj);
+        if (rsq >= range * range) continue;
+      }
       const double r = std::sqrt(rsq);
       const double wcirc = (ANISO && c.aniso) ? frame.weight(xref[i], xref[j]) : 0.0;
+      const PairGeometry g(r, radi, radj);
+      Params q;
+      interpolate(c, np, wcirc, q);
       const bool once = newton_pair || j < nlocal;
-      bool contact = false;
-      if (MODEL == JKR) {
-        // hysteresis: a pair comes into contact at d >= 0 and separates at d < d_cr
-        const double radsum = radi + radj, d = radsum - r;
-        const bool was = first ? jkr_starts_in_contact(d, radsum) : state->in_contact(i, tag[j]);
-        if (was) {
-          const double rt = radi * radj / radsum;
-          contact = d >= jkr_dcr(rt, interpolate(c.rep_c, c.rep_x, wcirc),
-                                 interpolate(c.gam_c, c.gam_x, wcirc));
-          if (!contact) nbroken_now += once ? 1.0 : 0.5;
-        } else {
-          contact = d >= 0.0;
-        }
+      if constexpr (HISTORY) {
+        const bool was = first ? MODEL::starts_in_contact(g) : state->in_contact(i, tag[j]);
+        const bool contact = MODEL::in_contact(g, q, was);
+        if (was && !contact) nbroken_now += once ? 1.0 : 0.5;
         if (!contact) continue;
         state->mark(i, tag[j]);
         if (j < nlocal) state->mark(j, tag[i]);
       }
-      double fmag, evdwl;
-      pair_force<MODEL, WLC, EVMODE == 2>(c, r, radi, radj, wcirc, contact, fmag, evdwl,
-                                          once ? ncontact_local : ncontact_ghost,
-                                          once ? nbeyond_local : nbeyond_ghost);
+      double evdwl;
+      const double fmag = pair_force<MODEL, WLC, EVMODE == 2>(
+          g, q, evdwl, once ? ncontact_local : ncontact_ghost, once ? nbeyond_local : nbeyond_ghost);
       // coincident centres have no direction: no force rather than inf * 0
       const double fpair = (r > 0.0) ? fmag / r : 0.0;
 
@@ -263,48 +229,39 @@ template <int MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
     f[i][1] += fytmp;
     f[i][2] += fztmp;
   }
-  if (MODEL == JKR) state->end_update(nlocal);
+  if (HISTORY) state->end_update(nlocal);
   nbroken += nbroken_now;
   pvector[0] = ncontact_local + 0.5 * ncontact_ghost;
   pvector[1] = nbeyond_local + 0.5 * nbeyond_ghost;
   pvector[2] = nbroken;
 }
 
-// At the first evaluation, the pairs touching in the initial configuration are in contact;
-// the tolerance absorbs the rounding of lattice positions
-bool PairTunica::jkr_starts_in_contact(double d, double radsum) const
-{
-  return d >= -1e-9 * radsum;
-}
-
-// widest gap |d_cr| a contact between types i and j can sustain, for the cutoff
-double PairTunica::jkr_max_gap(int i, int j) const
-{
-  const Coeff &c = coeffs[i][j];
-  const double rt = maxrad[i] * maxrad[j] / (maxrad[i] + maxrad[j]);
-  return -jkr_dcr(rt, std::min(c.rep_c, c.rep_x), std::max(c.gam_c, c.gam_x));
-}
-
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   pair_style tunica MODEL [frame ...] [wlc yes|no] [zcont z] [tguard t]
+------------------------------------------------------------------------- */
 
 void PairTunica::settings(int narg, char **arg)
 {
   if (narg < 1)
-    error->all(FLERR, "Illegal pair_style tunica command: expected a model "
-                      "(hertz, neohookean, neohookean/taylor, pow, jkr)");
-  int newmodel = -1;
-  for (int m = 0; m < NMODELS; m++)
-    if (strcmp(arg[0], model_names[m]) == 0) newmodel = m;
+    error->all(FLERR, "Illegal pair_style tunica command: expected a model ({})",
+               model_names(", "));
+  const int newmodel = find_model(arg[0]);
   if (newmodel < 0)
-    error->all(FLERR, "pair_style tunica: unknown model '{}' (expected hertz, neohookean, "
-                      "neohookean/taylor, pow or jkr)", arg[0]);
+    error->all(FLERR, "pair_style tunica: unknown model '{}' (expected {})", arg[0],
+               model_names());
   int newwlc = 0;
-  zcont = 0.95;
-  tguard = 0.9;
+  laws = Settings();
   // a new frame, but the reference box stays the one recorded at the first run: redefining
   // the style after the box deformed must not change reference orientations
   frame = Tunica::Frame().with_reference_box_of(frame);
   int iarg = 1;
+  auto threshold = [&](const char *key, double &value) {
+    if (iarg + 1 >= narg) error->all(FLERR, "pair_style tunica: '{}' needs a value", key);
+    value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (!(value > 0.0 && value < 1.0))
+      error->all(FLERR, "pair_style tunica: {} = {} must lie in (0, 1)", key, value);
+    iarg += 2;
+  };
   while (iarg < narg) {
     const std::string key = arg[iarg];
     if (key == "frame") {
@@ -314,17 +271,9 @@ void PairTunica::settings(int narg, char **arg)
       newwlc = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else if (key == "zcont") {
-      if (iarg + 1 >= narg) error->all(FLERR, "pair_style tunica: 'zcont' needs a value");
-      zcont = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(zcont > 0.0 && zcont < 1.0))
-        error->all(FLERR, "pair_style tunica: zcont = {} must lie in (0, 1)", zcont);
-      iarg += 2;
+      threshold("zcont", laws.zcont);
     } else if (key == "tguard") {
-      if (iarg + 1 >= narg) error->all(FLERR, "pair_style tunica: 'tguard' needs a value");
-      tguard = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(tguard > 0.0 && tguard < 1.0))
-        error->all(FLERR, "pair_style tunica: tguard = {} must lie in (0, 1)", tguard);
-      iarg += 2;
+      threshold("tguard", laws.tguard);
     } else {
       error->all(FLERR, "pair_style tunica: unknown keyword '{}' (expected frame, wlc, zcont, "
                         "tguard)", key);
@@ -338,31 +287,40 @@ void PairTunica::settings(int narg, char **arg)
   }
   model = newmodel;
   wlc_dynamic = newwlc;
-  no_virial_fdotr_compute = 0;    // set again by init_style for jkr
-  // a redefined jkr style starts from the geometric contact rule again
-  if (model == JKR) {
-    auto state = dynamic_cast<FixTunicaContacts *>(modify->get_fix_by_id("TUNICA_CONTACTS"));
+  no_virial_fdotr_compute = 0;    // set again by init_style for a history model
+  // a redefined history style starts from the geometric contact rule again
+  if (info().history) {
+    auto state = dynamic_cast<FixTunicaContacts *>(modify->get_fix_by_id(contact_fix_id()));
     if (state) state->initialized = 0;
   }
 }
 
 /* ----------------------------------------------------------------------
-   pair_coeff I J rep_c rep_x [gamma_c gamma_x] [kBT_c kBT_x lmax_c lmax_x] [cut ratio]
+   pair_coeff I J p1_c p1_x [p2_c p2_x ...] [kBT_c kBT_x lmax_c lmax_x] [cut ratio]
 ------------------------------------------------------------------------- */
 
 void PairTunica::coeff(int narg, char **arg)
 {
   if (!allocated) allocate();
-  const int nrep = (model == JKR) ? 4 : 2;
-  const int nwlc = wlc_dynamic ? 4 : 0;
-  const int nfixed = 2 + nrep + nwlc;
-  if (narg != nfixed && narg != nfixed + 2) {
-    std::string expect = fmt::format("I J {0}_c {0}_x", rep_names[model]);
-    if (model == JKR) expect += " gamma_c gamma_x";
-    if (wlc_dynamic) expect += " kBT_c kBT_x lmax_c lmax_x";
-    if (model == POW) expect += " [cut ratio]";
-    error->all(FLERR, "pair_coeff for pair tunica {}{}: got {} arguments, expected: {}",
-               model_names[model], wlc_dynamic ? " wlc yes" : "", narg, expect);
+  const ModelInfo &m = info();
+  const int np = nparam();
+  const int nfixed = 2 + 2 * np;
+  if (!m.cut_keyword && narg == nfixed + 2 && strcmp(arg[nfixed], "cut") == 0) {
+    std::string with_cut;
+    for (const auto &other : registry())
+      if (other.cut_keyword) with_cut += std::string(with_cut.empty() ? "" : ", ") + other.name;
+    error->all(FLERR, "pair_coeff {} {}: 'cut' applies to model {} only; contact models act "
+                      "while the cells overlap", arg[0], arg[1], with_cut);
+  }
+  if (narg != nfixed && !(m.cut_keyword && narg == nfixed + 2)) {
+    std::string expect = "I J";
+    for (int k = 0; k < m.nparam; ++k) expect += fmt::format(" {0}_c {0}_x", m.params[k]);
+    if (wlc_dynamic)
+      for (int k = 0; k < WlcAttraction::nparam; ++k)
+        expect += fmt::format(" {0}_c {0}_x", WlcAttraction::params[k]);
+    if (m.cut_keyword) expect += " [cut ratio]";
+    error->all(FLERR, "pair_coeff for pair tunica {}{}: got {} arguments, expected: {}", m.name,
+               wlc_dynamic ? " wlc yes" : "", narg, expect);
   }
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
@@ -377,41 +335,26 @@ void PairTunica::coeff(int narg, char **arg)
   };
 
   Coeff c;
-  memset(&c, 0, sizeof(Coeff));
-  const std::string rn = rep_names[model];
-  c.rep_c = positive(2, rn + "_c");
-  c.rep_x = positive(3, rn + "_x");
-  int iarg = 4;
-  if (model == JKR) {
-    c.gam_c = positive(4, "gamma_c");
-    c.gam_x = positive(5, "gamma_x");
-    iarg = 6;
+  for (int k = 0; k < np; ++k) {
+    const char *name =
+        k < m.nparam ? m.params[k] : WlcAttraction::params[k - m.nparam];
+    c.c[k] = positive(2 + 2 * k, std::string(name) + "_c");
+    c.x[k] = positive(3 + 2 * k, std::string(name) + "_x");
+    if (c.c[k] != c.x[k]) c.aniso = 1;
   }
   if (wlc_dynamic) {
-    c.kbt_c = positive(iarg, "kBT_c");
-    c.kbt_x = positive(iarg + 1, "kBT_x");
-    c.lmax_c = positive(iarg + 2, "lmax_c");
-    c.lmax_x = positive(iarg + 3, "lmax_x");
-    if (c.lmax_c <= 1.0 || c.lmax_x <= 1.0)
+    const int l = m.nparam + 1;    // lmax
+    if (c.c[l] <= 1.0 || c.x[l] <= 1.0)
       error->all(FLERR, "pair_coeff {} {}: lmax ratios {} {} must exceed 1 (lmax is given as a "
                         "ratio to Ri + Rj, and touching cells sit at ratio 1)",
-                 arg[0], arg[1], c.lmax_c, c.lmax_x);
-    iarg += 4;
+                 arg[0], arg[1], c.c[l], c.x[l]);
   }
-  c.cut_ratio = 1.0;
-  if (iarg < narg) {
-    if (strcmp(arg[iarg], "cut") != 0)
+  if (narg > nfixed) {
+    if (strcmp(arg[nfixed], "cut") != 0)
       error->all(FLERR, "pair_coeff {} {}: unknown keyword '{}' (expected cut)", arg[0], arg[1],
-                 arg[iarg]);
-    if (model != POW)
-      error->all(FLERR, "pair_coeff {} {}: 'cut' applies to model pow only; contact models act "
-                        "while the cells overlap", arg[0], arg[1]);
-    c.cut_ratio = positive(iarg + 1, "cut");
+                 arg[nfixed]);
+    c.cut = positive(nfixed + 1, "cut");
   }
-  c.range_ratio = c.cut_ratio;
-  if (wlc_dynamic) c.range_ratio = std::max(c.range_ratio, std::max(c.lmax_c, c.lmax_x));
-  c.aniso = (c.rep_c != c.rep_x) || (c.gam_c != c.gam_x) || (c.kbt_c != c.kbt_x) ||
-      (c.lmax_c != c.lmax_x);
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++)
@@ -466,19 +409,22 @@ void PairTunica::init_style()
     Tunica::record_reference_box(lmp, frame);
   }
 
-  if (model == JKR) {
+  if (info().history) {
     if (!atom->tag_enable)
-      error->all(FLERR, "pair tunica jkr needs atom IDs (atom_modify id yes) for its contact "
-                        "state");
+      error->all(FLERR, "pair tunica {} needs atom IDs (atom_modify id yes) for its contact "
+                        "state", info().name);
     if (wlc_dynamic)
-      error->all(FLERR, "pair_style tunica jkr: 'wlc yes' is not available with the JKR model");
+      error->all(FLERR, "pair_style tunica {}: 'wlc yes' is not available with the {} model",
+                 info().name, utils::uppercase(info().name));
     neighbor->add_request(this, NeighConst::REQ_NEWTON_OFF);
     no_virial_fdotr_compute = 1;    // the list is newton off: virial from ev_tally
-    auto fix = modify->get_fix_by_id("TUNICA_CONTACTS");
-    if (!fix) fix = modify->add_fix("TUNICA_CONTACTS all TUNICA/CONTACTS");
+    const std::string id = contact_fix_id();
+    auto fix = modify->get_fix_by_id(id);
+    if (!fix) fix = modify->add_fix(id + " all TUNICA/CONTACTS");
     contacts = dynamic_cast<FixTunicaContacts *>(fix);
-    if (!contacts) error->all(FLERR, "pair tunica jkr: fix ID TUNICA_CONTACTS is reserved");
+    if (!contacts) error->all(FLERR, "pair tunica {}: fix ID {} is reserved", info().name, id);
   } else {
+    contacts = nullptr;
     neighbor->add_request(this);
   }
 }
@@ -489,43 +435,71 @@ double PairTunica::init_one(int i, int j)
     error->all(FLERR, "pair tunica: coefficients for atom types {} {} are not set (pair tunica "
                       "does not mix coefficients)", i, j);
   coeffs[j][i] = coeffs[i][j];
-  if (model == JKR) return maxrad[i] + maxrad[j] + jkr_max_gap(i, j);
-  return coeffs[i][j].range_ratio * (maxrad[i] + maxrad[j]);
+  const Coeff &c = coeffs[i][j];
+  const double ri = maxrad[i], rj = maxrad[j];
+  double range = info().range(c, ri, rj);
+  if (wlc_dynamic) range = std::max(range, WlcAttraction::range(c, info().nparam, ri, rj));
+  return range;
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   restart files, field by field: model name, settings, frame, then per type pair its flag
+   and, if set, the number of coefficients per direction, the values c0 x0 c1 x1 ... and cut
+------------------------------------------------------------------------- */
 
 void PairTunica::write_restart_settings(FILE *fp)
 {
-  fwrite(&model, sizeof(int), 1, fp);
+  const std::string name = info().name;
+  const int len = name.size();
+  fwrite(&len, sizeof(int), 1, fp);
+  fwrite(name.c_str(), sizeof(char), len, fp);
   fwrite(&wlc_dynamic, sizeof(int), 1, fp);
-  fwrite(&zcont, sizeof(double), 1, fp);
-  fwrite(&tguard, sizeof(double), 1, fp);
+  fwrite(&laws.zcont, sizeof(double), 1, fp);
+  fwrite(&laws.tguard, sizeof(double), 1, fp);
   Tunica::write_frame(fp, frame);
 }
 
 void PairTunica::read_restart_settings(FILE *fp)
 {
+  int len = 0;
+  if (comm->me == 0) utils::sfread(FLERR, &len, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&len, 1, MPI_INT, 0, world);
+  if (len <= 0 || len > 64)
+    error->all(FLERR, "pair tunica: restart file has no valid model name (written by an "
+                      "older version of the plugin?)");
+  std::string name(len, ' ');
+  if (comm->me == 0) utils::sfread(FLERR, &name[0], sizeof(char), len, fp, nullptr, error);
+  MPI_Bcast(&name[0], len, MPI_CHAR, 0, world);
+  model = find_model(name);
+  if (model < 0)
+    error->all(FLERR, "pair tunica: restart file uses model '{}', which this plugin does not "
+                      "have (expected {})", name, model_names());
   if (comm->me == 0) {
-    utils::sfread(FLERR, &model, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &wlc_dynamic, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &zcont, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &tguard, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &laws.zcont, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &laws.tguard, sizeof(double), 1, fp, nullptr, error);
   }
-  MPI_Bcast(&model, 1, MPI_INT, 0, world);
   MPI_Bcast(&wlc_dynamic, 1, MPI_INT, 0, world);
-  MPI_Bcast(&zcont, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&tguard, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&laws.zcont, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&laws.tguard, 1, MPI_DOUBLE, 0, world);
   Tunica::read_frame(lmp, fp, frame);
 }
 
 void PairTunica::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
+  const int np = nparam();
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
-      if (setflag[i][j]) fwrite(&coeffs[i][j], sizeof(Coeff), 1, fp);
+      if (!setflag[i][j]) continue;
+      const Coeff &c = coeffs[i][j];
+      fwrite(&np, sizeof(int), 1, fp);
+      for (int k = 0; k < np; ++k) {
+        fwrite(&c.c[k], sizeof(double), 1, fp);
+        fwrite(&c.x[k], sizeof(double), 1, fp);
+      }
+      fwrite(&c.cut, sizeof(double), 1, fp);
     }
 }
 
@@ -533,25 +507,36 @@ void PairTunica::read_restart(FILE *fp)
 {
   read_restart_settings(fp);
   allocate();
+  const int me = comm->me;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
-      if (comm->me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
-      if (setflag[i][j]) {
-        if (comm->me == 0)
-          utils::sfread(FLERR, &coeffs[i][j], sizeof(Coeff), 1, fp, nullptr, error);
-        MPI_Bcast(&coeffs[i][j], sizeof(Coeff), MPI_BYTE, 0, world);
+      if (!setflag[i][j]) continue;
+      int np = 0;
+      if (me == 0) utils::sfread(FLERR, &np, sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&np, 1, MPI_INT, 0, world);
+      if (np != nparam())
+        error->all(FLERR, "pair tunica: restart file has {} coefficients per direction for "
+                          "types {} {}, model {} needs {}", np, i, j, info().name, nparam());
+      double v[2 * MAXPARAM + 1];
+      if (me == 0) utils::sfread(FLERR, v, sizeof(double), 2 * np + 1, fp, nullptr, error);
+      MPI_Bcast(v, 2 * np + 1, MPI_DOUBLE, 0, world);
+      Coeff &c = coeffs[i][j];
+      for (int k = 0; k < np; ++k) {
+        c.c[k] = v[2 * k];
+        c.x[k] = v[2 * k + 1];
+        if (c.c[k] != c.x[k]) c.aniso = 1;
       }
+      c.cut = v[2 * np];
     }
 }
 
+// the coefficients of one type pair as pair_coeff takes them
 void PairTunica::coeff_to_line(FILE *fp, const Coeff &c) const
 {
-  fmt::print(fp, " {:.17g} {:.17g}", c.rep_c, c.rep_x);
-  if (model == JKR) fmt::print(fp, " {:.17g} {:.17g}", c.gam_c, c.gam_x);
-  if (wlc_dynamic)
-    fmt::print(fp, " {:.17g} {:.17g} {:.17g} {:.17g}", c.kbt_c, c.kbt_x, c.lmax_c, c.lmax_x);
-  if (model == POW) fmt::print(fp, " cut {:.17g}", c.cut_ratio);
+  for (int k = 0; k < nparam(); ++k) fmt::print(fp, " {:.17g} {:.17g}", c.c[k], c.x[k]);
+  if (info().cut_keyword) fmt::print(fp, " cut {:.17g}", c.cut);
   fputc('\n', fp);
 }
 
@@ -583,50 +568,29 @@ double PairTunica::single(int i, int j, int itype, int jtype, double rsq, double
                       "atoms are present (pair_write uses the first two atoms)", i, j,
                atom->nlocal + atom->nghost);
   const Coeff &c = coeffs[itype][jtype];
-  const double radi = atom->radius[i], radj = atom->radius[j];
   double wcirc = 0.0;
   if (c.aniso && xref_index >= 0) {
     double **xref = atom->darray[xref_index];
     wcirc = frame.weight(xref[i], xref[j]);
   }
   const double r = std::sqrt(rsq);
+  const PairGeometry g(r, atom->radius[i], atom->radius[j]);
+  Params q;
+  interpolate(c, nparam(), wcirc, q);
   double fmag = 0.0, energy = 0.0;
   int nc = 0, nb = 0;
-  const bool w = wlc_dynamic;
-  // JKR: the stored state for a local atom i, else the geometric rule
-  bool contact = false;
-  if (model == JKR) {
-    const double radsum = radi + radj, d = radsum - r;
-    if (contacts && i < atom->nlocal && contacts->initialized &&
-        contacts->in_contact(i, atom->tag[j])) {
-      contact = d >= jkr_dcr(radi * radj / radsum, interpolate(c.rep_c, c.rep_x, wcirc),
-                             interpolate(c.gam_c, c.gam_x, wcirc));
+  with_model(model, [&](auto m) {
+    using MODEL = decltype(m);
+    if constexpr (MODEL::history) {
+      // the contact rule with the stored state of a local atom i, else with "not in contact"
+      const bool was = contacts && i < atom->nlocal && contacts->initialized &&
+          contacts->in_contact(i, atom->tag[j]);
+      if (MODEL::in_contact(g, q, was)) fmag = pair_force<MODEL, false, true>(g, q, energy, nc, nb);
     } else {
-      contact = d >= 0.0;
+      fmag = wlc_dynamic ? pair_force<MODEL, true, true>(g, q, energy, nc, nb)
+                         : pair_force<MODEL, false, true>(g, q, energy, nc, nb);
     }
-  }
-  switch (model) {
-    case HERTZ:
-      w ? pair_force<HERTZ, true, true>(c, r, radi, radj, wcirc, contact, fmag, energy, nc, nb)
-        : pair_force<HERTZ, false, true>(c, r, radi, radj, wcirc, contact, fmag, energy, nc, nb);
-      break;
-    case NEOHOOKEAN:
-      w ? pair_force<NEOHOOKEAN, true, true>(c, r, radi, radj, wcirc, contact, fmag, energy, nc, nb)
-        : pair_force<NEOHOOKEAN, false, true>(c, r, radi, radj, wcirc, contact, fmag, energy, nc, nb);
-      break;
-    case TAYLOR:
-      w ? pair_force<TAYLOR, true, true>(c, r, radi, radj, wcirc, contact, fmag, energy, nc, nb)
-        : pair_force<TAYLOR, false, true>(c, r, radi, radj, wcirc, contact, fmag, energy, nc, nb);
-      break;
-    case POW:
-      w ? pair_force<POW, true, true>(c, r, radi, radj, wcirc, contact, fmag, energy, nc, nb)
-        : pair_force<POW, false, true>(c, r, radi, radj, wcirc, contact, fmag, energy, nc, nb);
-      break;
-    case JKR:
-      w ? pair_force<JKR, true, true>(c, r, radi, radj, wcirc, contact, fmag, energy, nc, nb)
-        : pair_force<JKR, false, true>(c, r, radi, radj, wcirc, contact, fmag, energy, nc, nb);
-      break;
-  }
+  });
   fforce = (r > 0.0) ? fmag / r : 0.0;
   return energy;
 }
@@ -634,8 +598,8 @@ double PairTunica::single(int i, int j, int itype, int jtype, double rsq, double
 void *PairTunica::extract(const char *str, int &dim)
 {
   dim = 0;
-  if (strcmp(str, "tguard") == 0) return (void *) &tguard;
-  if (strcmp(str, "zcont") == 0) return (void *) &zcont;
+  if (strcmp(str, "tguard") == 0) return (void *) &laws.tguard;
+  if (strcmp(str, "zcont") == 0) return (void *) &laws.zcont;
   return nullptr;
 }
 

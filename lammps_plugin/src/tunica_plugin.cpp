@@ -6,8 +6,20 @@
 #include "compute_tunica_wlc.h"
 #include "fix_tunica_contacts.h"
 #include "pair_tunica.h"
+#include "tunica_command.h"
 
+#include "comm.h"
+#include "input.h"
 #include "lammps.h"
+#include "platform.h"
+#include "variable.h"
+
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <climits>
+#include <cstdio>
+#include <string>
 
 using namespace LAMMPS_NS;
 
@@ -37,9 +49,55 @@ static Fix *fix_tunica_contacts_creator(LAMMPS *lmp, int narg, char **arg)
 {
   return new FixTunicaContacts(lmp, narg, arg);
 }
+static Command *tunica_command_creator(LAMMPS *lmp) { return new TunicaCommand(lmp); }
 static Compute *compute_tunica_wlc_creator(LAMMPS *lmp, int narg, char **arg)
 {
   return new ComputeTunicaWLC(lmp, narg, arg);
+}
+
+// "tunica media cell-cell contact: hertz, neohookean, ...", from the model registry
+static const char *pair_info()
+{
+  static const std::string text =
+      "tunica media cell-cell contact (" + Tunica::model_names(", ") + "), anisotropic";
+  return text.c_str();
+}
+
+// The folder of the decks and include files: the folder of the input script given with -in
+// (or redirected to standard input) when it holds the tunica include tree, else the copy
+// installed with the package next to this plugin. Found on rank 0, the only rank that has
+// the input script open.
+static std::string find_inputs(LAMMPS *lmp)
+{
+  const std::string marker = "/lib/error.in";
+  if (lmp->infile) {
+    char path[PATH_MAX];
+    const std::string fd = "/proc/self/fd/" + std::to_string(fileno(lmp->infile));
+    const ssize_t n = readlink(fd.c_str(), path, sizeof(path) - 1);
+    if (n > 0) {
+      path[n] = '\0';
+      const std::string dir = platform::path_dirname(path);
+      if (platform::file_is_readable(dir + marker)) return dir;
+    }
+  }
+  Dl_info dl;
+  if (dladdr((void *) &find_inputs, &dl) && dl.dli_fname) {
+    return platform::path_join(platform::path_dirname(dl.dli_fname), "inputs");
+  }
+  return "";
+}
+
+// define the index variable tunica_inputs (unless -var tunica_inputs ... has set it)
+static void define_inputs_variable(LAMMPS *lmp)
+{
+  std::string dir = (lmp->comm->me == 0) ? find_inputs(lmp) : std::string();
+  int len = dir.size();
+  MPI_Bcast(&len, 1, MPI_INT, 0, lmp->world);
+  dir.resize(len);
+  if (len) MPI_Bcast(&dir[0], len, MPI_CHAR, 0, lmp->world);
+  Variable *variable = lmp->input->variable;
+  if (len && variable->find("tunica_inputs") < 0)
+    variable->set("tunica_inputs index \"" + dir + "\"");
 }
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
@@ -53,7 +111,7 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 
   plugin.style = "pair";
   plugin.name = "tunica";
-  plugin.info = "tunica media cell-cell contact (hertz, neohookean, pow, jkr), anisotropic";
+  plugin.info = pair_info();
   plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_tunica_creator;
   (*register_plugin)(&plugin, lmp);
 
@@ -65,8 +123,14 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 
   plugin.style = "fix";
   plugin.name = "TUNICA/CONTACTS";
-  plugin.info = "internal: JKR contact state of pair tunica jkr";
+  plugin.info = "internal: contact state of pair tunica jkr (one per pair style instance)";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_tunica_contacts_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "command";
+  plugin.name = "tunica";
+  plugin.info = "deck services: tunica param (declare and check a deck variable), tunica check";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &tunica_command_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "compute";
@@ -74,4 +138,6 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.info = "statistics of bond tunica/wlc (bonds past zcont, largest z)";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_tunica_wlc_creator;
   (*register_plugin)(&plugin, lmp);
+
+  define_inputs_variable(static_cast<LAMMPS *>(lmp));
 }
