@@ -87,11 +87,13 @@ void FixTunicaContacts::unpack_restart(int nlocal, int nth)
 
 int FixTunicaContacts::size_restart(int nlocal) { return partner[nlocal].size() + 2; }
 
+// the largest per-atom record over all ranks: rank 0 writes it for everyone
 int FixTunicaContacts::maxsize_restart()
 {
-  int n = 0;
+  int n = 0, all = 0;
   for (int i = 0; i < atom->nlocal; i++) n = std::max(n, (int) partner[i].size());
-  return n + 2;
+  MPI_Allreduce(&n, &all, 1, MPI_INT, MPI_MAX, world);
+  return all + 2;
 }
 
 void FixTunicaContacts::write_restart(FILE *fp)

@@ -30,6 +30,8 @@ PairTunica::PairTunica(LAMMPS *lmp) : Pair(lmp)
   xref_index = -1;
   any_aniso = 0;
   contacts = nullptr;
+  // one contact state per instance, so that two tunica sub-styles of pair hybrid keep theirs
+  contact_id = "TUNICA_CONTACTS_" + std::to_string(instance_me);
   nbroken = 0.0;
   // thermo access via compute pair: [1] pairs in contact, [2] pairs on a guard or
   // continuation branch (neo-Hookean pole guard, wlc past zcont, pow near x = 0),
@@ -70,11 +72,6 @@ void PairTunica::allocate()
 int PairTunica::nparam() const
 {
   return info().nparam + (wlc_dynamic ? WlcAttraction::nparam : 0);
-}
-
-std::string PairTunica::contact_fix_id() const
-{
-  return "TUNICA_CONTACTS_" + std::to_string(instance_me);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -290,7 +287,7 @@ void PairTunica::settings(int narg, char **arg)
   no_virial_fdotr_compute = 0;    // set again by init_style for a history model
   // a redefined history style starts from the geometric contact rule again
   if (info().history) {
-    auto state = dynamic_cast<FixTunicaContacts *>(modify->get_fix_by_id(contact_fix_id()));
+    auto state = dynamic_cast<FixTunicaContacts *>(modify->get_fix_by_id(contact_id));
     if (state) state->initialized = 0;
   }
 }
@@ -418,7 +415,7 @@ void PairTunica::init_style()
                  info().name, utils::uppercase(info().name));
     neighbor->add_request(this, NeighConst::REQ_NEWTON_OFF);
     no_virial_fdotr_compute = 1;    // the list is newton off: virial from ev_tally
-    const std::string id = contact_fix_id();
+    const std::string &id = contact_id;
     auto fix = modify->get_fix_by_id(id);
     if (!fix) fix = modify->add_fix(id + " all TUNICA/CONTACTS");
     contacts = dynamic_cast<FixTunicaContacts *>(fix);
@@ -457,6 +454,11 @@ void PairTunica::write_restart_settings(FILE *fp)
   fwrite(&laws.zcont, sizeof(double), 1, fp);
   fwrite(&laws.tguard, sizeof(double), 1, fp);
   Tunica::write_frame(fp, frame);
+  // the ID of the contact state's fix: its per-atom data in the restart file are filed under
+  // it, and a new process may number pair instances differently
+  const int idlen = contact_id.size();
+  fwrite(&idlen, sizeof(int), 1, fp);
+  fwrite(contact_id.c_str(), sizeof(char), idlen, fp);
 }
 
 void PairTunica::read_restart_settings(FILE *fp)
@@ -483,6 +485,13 @@ void PairTunica::read_restart_settings(FILE *fp)
   MPI_Bcast(&laws.zcont, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&laws.tguard, 1, MPI_DOUBLE, 0, world);
   Tunica::read_frame(lmp, fp, frame);
+  int idlen = 0;
+  if (comm->me == 0) utils::sfread(FLERR, &idlen, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&idlen, 1, MPI_INT, 0, world);
+  if (idlen <= 0 || idlen > 256) error->all(FLERR, "pair tunica: corrupt restart file");
+  contact_id.assign(idlen, ' ');
+  if (comm->me == 0) utils::sfread(FLERR, &contact_id[0], sizeof(char), idlen, fp, nullptr, error);
+  MPI_Bcast(&contact_id[0], idlen, MPI_CHAR, 0, world);
 }
 
 void PairTunica::write_restart(FILE *fp)

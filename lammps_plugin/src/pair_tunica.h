@@ -42,11 +42,12 @@ class PairTunica : public Pair {
   int xref_index;          // per-atom reference positions (custom d2_xref), -1 if unused
   int any_aniso;
   class FixTunicaContacts *contacts;    // contact state of a history model, else nullptr
+  std::string contact_id;    // its fix ID: TUNICA_CONTACTS_<instance>, or the one in a restart
   double nbroken;                       // contacts separated on this rank, cumulative
 
   const Tunica::ModelInfo &info() const { return Tunica::registry()[model]; }
   int nparam() const;    // coefficients per direction: model + attraction
-  std::string contact_fix_id() const;
+
   virtual void allocate();
   template <class MODEL, bool ANISO, bool WLC, int EVMODE> void eval();
   template <class MODEL> void dispatch_eval();

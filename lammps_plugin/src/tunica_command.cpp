@@ -1,5 +1,6 @@
 #include "tunica_command.h"
 
+#include "comm.h"
 #include "error.h"
 #include "input.h"
 #include "memory.h"
@@ -87,14 +88,16 @@ std::string quoted(const std::string &value)
 
 void TunicaCommand::command(int narg, char **arg)
 {
-  if (narg < 1) error->all(FLERR, "tunica: expected a sub-command (param or check)");
+  if (narg < 1) error->all(FLERR, "tunica: expected a sub-command (param, check or output)");
   const std::string sub = arg[0];
   if (sub == "param")
     param(narg - 1, arg + 1);
   else if (sub == "check")
     check(narg - 1, arg + 1);
+  else if (sub == "output")
+    output(narg - 1, arg + 1);
   else
-    error->all(FLERR, "tunica: unknown sub-command '{}' (expected param or check)", sub);
+    error->all(FLERR, "tunica: unknown sub-command '{}' (expected param, check or output)", sub);
 }
 
 /* tunica param NAME DEFAULT KIND [SPEC] ["DOC"] */
@@ -177,4 +180,23 @@ void TunicaCommand::check(int narg, char **arg)
   std::string cond = substituted(arg[0]);
   if (input->variable->evaluate_boolean(&cond[0]) != 0.0) return;
   error->all(FLERR, substituted(arg[1]));
+}
+
+/* tunica output PREFIX */
+
+void TunicaCommand::output(int narg, char **arg)
+{
+  if (narg != 1) error->all(FLERR, "tunica output: expected one output prefix, got {}", narg);
+  const std::string prefix = arg[0];
+  if (prefix.empty()) error->all(FLERR, "tunica output: the output prefix is empty");
+  const std::string dir = platform::path_dirname(prefix);
+  int ok = 1;
+  if (comm->me == 0 && !dir.empty() && dir != "." && !platform::path_is_directory(dir))
+    ok = platform::mkdir(dir) == 0;
+  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
+  if (!ok)
+    error->all(FLERR, "tunica output: cannot make the folder {} of the output prefix {}: {}", dir,
+               prefix, utils::getsyserror());
+  utils::logmesg(lmp, "@output {}\n", prefix);
+  utils::flush_buffers(lmp);
 }

@@ -18,6 +18,10 @@
          Stop with ERROR: MESSAGE unless the condition (an `if`-style Boolean expression, after
          variable substitution) holds.
 
+     tunica output PREFIX
+         Announce the output prefix of a scene: make the folder of PREFIX (with its parents),
+         and print "@output PREFIX" (the Python runner reads it).
+
    The plugin also defines, when it is loaded, the index variable `tunica_inputs`: the folder
    of decks and include files that the decks use (see tunica_plugin.cpp). */
 
@@ -38,6 +42,7 @@ class TunicaCommand : public Command {
  private:
   void param(int, char **);
   void check(int, char **);
+  void output(int, char **);
   std::string substituted(const char *);
 };
 

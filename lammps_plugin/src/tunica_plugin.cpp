@@ -69,7 +69,7 @@ static const char *pair_info()
 // the input script open.
 static std::string find_inputs(LAMMPS *lmp)
 {
-  const std::string marker = "/lib/error.in";
+  const std::string marker = "/system/cells.in";
   if (lmp->infile) {
     char path[PATH_MAX];
     const std::string fd = "/proc/self/fd/" + std::to_string(fileno(lmp->infile));
