@@ -50,37 +50,20 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import tunica
-from tunica import lattice
+from tunica import formats, inputs_dir, lattice, models, runner, stock
 
 R = 36.0  # cell radius [um]
 THICKNESS = 320.0  # wall thickness [um] (5 HCP layers)
 ASPECT = 7210.0 / 2810.0  # length / width of the default strip
 SKIN = 10.0  # neighbour skin [um]
 
-# parameters of the physics (units micro)
-C_C, C_X = 23.35, 0.24  # neo-Hookean C [kPa], circumferential / axial
-KBT_C, KBT_X = 8.93e4, 1.64e3  # wormlike-chain kBT [nN um]
-LMAX_C, LMAX_X = 1.27, 1.10  # lmax / (Ri + Rj)
+# the physics: Table 3 of the decks' model file (units micro)
+T3 = models.parameters("table3_wmlc_neohookean")
+C_C, C_X = T3["C_c"], T3["C_x"]  # neo-Hookean C [kPa], circumferential / axial
+KBT_C, KBT_X = T3["kBT_c"], T3["kBT_x"]  # wormlike-chain kBT [nN um]
+LMAX_C, LMAX_X = T3["lmax_c"], T3["lmax_x"]  # lmax / (Ri + Rj)
 SOFT_A = 10.0  # pair soft prefactor [nN um] (any value: only the cost matters)
 HARMONIC_K = 100.0  # bond harmonic K [nN / um] (ditto)
-
-
-# --------------------------------------------------------------------------------------------
-# Lepton expressions of the same physics (as in tests/test_lepton.py). Lepton resolves a
-# sub-expression only from definitions that follow it, hence the order after the first ";".
-# --------------------------------------------------------------------------------------------
-GEOM = "a=sqrt(rt*d); d=max(radi+radj-r,0); rt=radi*radj/(radi+radj)"
-
-
-def taylor_pair_expression(c: float) -> str:
-    """Neo-Hookean Hertz energy, Taylor form (paper 2.3), for pair_style lepton/sphere."""
-    return (f"16*{c}/rt^2*(a^5/5+(2/9)*a^6/(pi*rt)+(64/189)*a^7/(pi*rt)^2"
-            f"+(40/81)*a^8/(pi*rt)^3); pi=3.14159265358979323846; {GEOM}")
-
-
-def wlc_bond_expression(kbt: float, lmax: float, r0: float) -> str:
-    """Wormlike-chain energy for bond_style lepton, which passes r - r0 as r."""
-    return f"{kbt}*z^2*(3-2*z)/(1-z); z=(r+{r0})/{lmax}"
 
 
 # --------------------------------------------------------------------------------------------
@@ -126,9 +109,10 @@ def setups() -> list[Setup]:
         Setup("floor_hc", "floor': harmonic/cut + harmonic",
               ["pair_style harmonic/cut", f"pair_coeff * * {HARMONIC_K} {d}"] + harmonic),
         Setup("lepton", "lepton/sphere Taylor + lepton wlc (iso)",
-              [f"pair_style lepton/sphere {d}", f"pair_coeff * * \"{taylor_pair_expression(C_C)}\"",
+              [f"pair_style lepton/sphere {d}",
+               f'pair_coeff * * "{stock.neohookean_taylor_energy(C_C)}"',
                "bond_style lepton",
-               f"bond_coeff 1 {d} \"{wlc_bond_expression(KBT_C, LMAX_C * d, d)}\""]),
+               f'bond_coeff 1 {d} "{stock.wlc_bond_energy(KBT_C, LMAX_C * d, d)}"']),
     ]
 
 
@@ -154,10 +138,10 @@ def make_strip(cells: int) -> lattice.Lattice:
 def deck(data: Path, runs: list[tuple[Setup, int]], steps: int, compress: float,
          amplitude: float, seed: int) -> str:
     """LAMMPS input: read the strip, perturb it, count contacts, then the timed runs."""
-    lines = lattice.setup_commands("f f f") + [
-        "special_bonds lj/coul 1 1 1",
+    lines = [
+        f'include "{inputs_dir() / "system" / "cells.in"}"',
+        "boundary f f f",
         f'read_data "{data}" fix {lattice.REFERENCE_FIX} NULL Reference',
-        "special_bonds lj/coul 1 1 1",
         # per-section CPU time (%CPU column) as well as wall time
         "timer full",
         f"neighbor {SKIN} bin",
@@ -241,23 +225,11 @@ def parse_log(text: str) -> tuple[dict, list[dict]]:
 # --------------------------------------------------------------------------------------------
 # running
 # --------------------------------------------------------------------------------------------
-def lmp_command(nprocs: int) -> list[str]:
-    lmp = shutil.which("lmp")
-    if not lmp:
-        sys.exit("lmp (the LAMMPS wheel's launcher) is not on PATH")
-    if nprocs == 1:
-        return [lmp]
-    mpiexec = shutil.which("mpiexec")
-    if not mpiexec:
-        sys.exit("--nprocs > 1 needs mpiexec on PATH")
-    return [mpiexec, "-n", str(nprocs), lmp]
-
-
 def run_lammps(cmd: list[str], deck_path: Path, log_path: Path, total: int) -> None:
     """Run the deck, echoing a progress line per finished timed block."""
     proc = subprocess.Popen(cmd + ["-in", str(deck_path), "-log", str(log_path), "-nocite"],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                            cwd=deck_path.parent)
+                            cwd=deck_path.parent, env=runner.lmp_environment())
     tail: list[str] = []
     done, t0 = 0, time.time()
     assert proc.stdout is not None
@@ -424,9 +396,9 @@ def main(argv: list[str] | None = None) -> int:
     tmp = Path(tempfile.mkdtemp(prefix="bench_styles_"))
     try:
         data, deck_path, log = tmp / "strip.data", tmp / "bench.in", tmp / "bench.log"
-        lattice.write_data(lat, data)
+        formats.write_data(lat, data)
         deck_path.write_text(deck(data, runs, a.steps, a.compress, a.amplitude, a.seed))
-        cmd = lmp_command(a.nprocs)
+        cmd = runner.lmp_command(a.nprocs)
         print(f"running {len(sets)} set-ups x {a.repeats} repeats x {a.steps} evaluations "
               f"({' '.join(Path(c).name for c in cmd)}; log {log}) ...", flush=True)
         run_lammps(cmd, deck_path, log, len(runs))

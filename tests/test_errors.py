@@ -2,7 +2,7 @@
 
 The lammps Python module raises ``Exception`` with the LAMMPS ERROR text (the wheel is built with
 exceptions, and ``lmp.has_exceptions`` is true), so every case is a ``pytest.raises(..., match=)``
-around the offending command. Also: the include files of ``inputs/params`` load, and the
+around the offending command. Also: the model files of ``inputs/models`` load, and the
 multi-word ``frame`` variable they use substitutes into the style lines.
 """
 
@@ -10,14 +10,19 @@ from __future__ import annotations
 
 import math
 import re
-from pathlib import Path
 
 import pytest
-
-from conftest import forces_energy
+from support import (
+    INPUTS,
+    T3,
+    T3_BOND_COEFF,
+    T3_PAIR_COEFF,
+    T3_PAIR_COEFF_ISO,
+    forces_energy,
+)
 
 R = 36.0
-PARAMS = Path(__file__).resolve().parents[1] / "inputs" / "params"
+MODELS = INPUTS / "models"
 
 
 def raises(text):
@@ -219,7 +224,7 @@ def test_bond_longer_than_lmax(lmp_factory, cells, reference):
     else:
         cells(lmp, [[0.0, 0.0, 0.0], [0.0, 2 * R, 0.0]], R, bonds=[(0, 1)], reference=far)
     lmp.command("pair_style tunica neohookean")
-    lmp.command("pair_coeff * * 23.35 23.35")
+    lmp.command(T3_PAIR_COEFF_ISO)
     lmp.command("bond_style tunica/wlc")
     lmp.command("bond_coeff 1 8.93e4 8.93e4 1.05 1.05")
     with pytest.raises(Exception, match=r"bond type 1 between atoms 1 and 2 is 86\.(4|39)\d* long "
@@ -255,7 +260,7 @@ def test_aniso_pair_without_reference(lmp_factory):
     lmp = lmp_factory()
     no_reference_system(lmp, bonds=False)
     lmp.command("pair_style tunica neohookean")
-    lmp.command("pair_coeff * * 23.35 0.24")
+    lmp.command(T3_PAIR_COEFF)
     with raises("pair tunica: anisotropic coefficients need the reference configuration: "
                 "define 'fix Reference all property/atom d2_xref 3"):
         lmp.command("run 0 post no")
@@ -265,9 +270,9 @@ def test_aniso_bond_without_reference(lmp_factory):
     lmp = lmp_factory()
     no_reference_system(lmp, bonds=True)
     lmp.command("pair_style tunica neohookean")
-    lmp.command("pair_coeff * * 23.35 23.35")  # isotropic pair: the bond must complain
+    lmp.command(T3_PAIR_COEFF_ISO)  # isotropic pair: the bond must complain
     lmp.command("bond_style tunica/wlc")
-    lmp.command("bond_coeff 1 8.93e4 1.64e3 1.27 1.10")
+    lmp.command(T3_BOND_COEFF)
     with raises("bond tunica/wlc: anisotropic coefficients need the reference configuration"):
         lmp.command("run 0 post no")
 
@@ -276,7 +281,7 @@ def test_isotropic_needs_no_reference(lmp_factory):
     lmp = lmp_factory()
     no_reference_system(lmp, bonds=True)
     lmp.command("pair_style tunica neohookean")
-    lmp.command("pair_coeff * * 23.35 23.35")
+    lmp.command(T3_PAIR_COEFF_ISO)
     lmp.command("bond_style tunica/wlc")
     lmp.command("bond_coeff 1 8.93e4 8.93e4 1.1 1.1")
     _, pe = forces_energy(lmp)
@@ -294,7 +299,7 @@ def test_reference_wrong_shape(lmp_factory):
     lmp.command("set group all diameter 72 density 1.0")
     lmp.command("special_bonds lj/coul 1 1 1")
     lmp.command("pair_style tunica neohookean")
-    lmp.command("pair_coeff * * 23.35 0.24")
+    lmp.command(T3_PAIR_COEFF)
     with raises("per-atom property xref must be a double array with 3 columns (d2_xref 3)"):
         lmp.command("run 0 post no")
 
@@ -334,9 +339,9 @@ def test_special_bonds(lmp_factory, cells, special, shown):
     two_cells(lmp, cells)
     lmp.command(f"special_bonds lj/coul {special}")
     lmp.command("pair_style tunica neohookean")
-    lmp.command("pair_coeff * * 23.35 0.24")
+    lmp.command(T3_PAIR_COEFF)
     lmp.command("bond_style tunica/wlc")
-    lmp.command("bond_coeff 1 8.93e4 1.64e3 1.27 1.10")
+    lmp.command(T3_BOND_COEFF)
     with raises(f"use special_bonds lj/coul 1 1 1 (now special lj = {shown})"):
         lmp.command("run 0 post no")
 
@@ -346,7 +351,7 @@ def test_zero_radius(lmp_factory, cells):
     two_cells(lmp, cells, bonds=())
     lmp.command("set atom 2 diameter 0")  # bpm/sphere accepts 0 (a point particle)
     lmp.command("pair_style tunica neohookean")
-    lmp.command("pair_coeff * * 23.35 0.24")
+    lmp.command(T3_PAIR_COEFF)
     with raises("pair tunica: atom 2 has radius 0; cell radii must be positive"):
         lmp.command("run 0 post no")
 
@@ -364,7 +369,7 @@ def test_compute_wlc_needs_bond_style(lmp_factory, cells, bond):
     lmp = lmp_factory()
     two_cells(lmp, cells, bonds=() if bond is None else ((0, 1),))
     lmp.command("pair_style tunica neohookean")
-    lmp.command("pair_coeff * * 23.35 0.24")
+    lmp.command(T3_PAIR_COEFF)
     if bond:
         lmp.command(f"bond_style {bond}")
         lmp.command(f"bond_coeff 1 1.0 {2 * R}")
@@ -403,7 +408,7 @@ def test_model_change_unsets_coefficients(lmp_factory, cells):
     lmp = lmp_factory()
     two_cells(lmp, cells, bonds=())
     lmp.command("pair_style tunica neohookean")
-    lmp.command("pair_coeff * * 23.35 0.24")
+    lmp.command(T3_PAIR_COEFF)
     lmp.command("pair_style tunica neohookean wlc yes")  # new coefficient layout
     with pytest.raises(Exception, match="All pair coeffs are not set"):
         lmp.command("run 0 post no")
@@ -413,7 +418,7 @@ def test_pair_write_needs_two_atoms(lmp_factory, cells, tmp_path):
     lmp = lmp_factory()
     cells(lmp, [[0.0, 0.0, 0.0]], R)
     lmp.command("pair_style tunica neohookean")
-    lmp.command("pair_coeff * * 23.35 23.35")
+    lmp.command(T3_PAIR_COEFF_ISO)
     with raises("pair tunica: single() needs the radii of atoms 0 and 1, but only 1 atoms"):
         lmp.command(f"pair_write 1 1 10 r 40 80 {tmp_path / 'p.table'} NH")
 
@@ -433,9 +438,9 @@ def test_bond_write_needs_an_atom(lmp_factory, tmp_path):
 def healthy_energy(lmp, cells):
     two_cells(lmp, cells, sep=1.8 * R)
     lmp.command("pair_style tunica neohookean")
-    lmp.command("pair_coeff * * 23.35 0.24")
+    lmp.command(T3_PAIR_COEFF)
     lmp.command("bond_style tunica/wlc")
-    lmp.command("bond_coeff 1 8.93e4 1.64e3 1.27 1.10")
+    lmp.command(T3_BOND_COEFF)
     f, pe = forces_energy(lmp)
     assert math.isfinite(pe) and abs(f[0, 1]) > 0
     return pe
@@ -451,9 +456,9 @@ def test_next_instance_works_after_errors(lmp_factory, cells):
     lmp = lmp_factory()
     cells(lmp, [[0.0, 0.0, 0.0], [0.0, 3 * R, 0.0]], R, bonds=[(0, 1)])
     lmp.command("pair_style tunica neohookean")
-    lmp.command("pair_coeff * * 23.35 0.24")
+    lmp.command(T3_PAIR_COEFF)
     lmp.command("bond_style tunica/wlc")
-    lmp.command("bond_coeff 1 8.93e4 1.64e3 1.27 1.10")
+    lmp.command(T3_BOND_COEFF)
     with raises("between atoms 1 and 2"):
         lmp.command("run 0 post no")
     lmp.close()
@@ -501,9 +506,9 @@ def include_system(lmp, cells, nbondtypes=1):
 def test_param_include_loads(lmp_factory, cells, name):
     lmp = lmp_factory()
     include_system(lmp, cells, nbondtypes=2 if name.startswith("table3") else 1)
-    lmp.command(f"include {PARAMS / name}")
+    lmp.command(f"include {MODELS / name}")
     if name.startswith("table3"):
-        lmp.command(f"include {PARAMS / 'residual_outer_layer.in'}")
+        lmp.command(f"include {MODELS / 'residual_outer_layer.in'}")
     _, pe = forces_energy(lmp)
     assert math.isfinite(pe) and pe > 0
 
@@ -512,7 +517,7 @@ def test_param_include_loads(lmp_factory, cells, name):
 def test_jkr_include_loads(lmp_factory, cells, name):
     lmp = lmp_factory()
     include_system(lmp, cells)
-    lmp.command(f"include {PARAMS / name}")
+    lmp.command(f"include {MODELS / name}")
     _, pe = forces_energy(lmp)
     assert math.isfinite(pe) and pe < 0  # touching cells start in adhesive contact
 
@@ -520,9 +525,9 @@ def test_jkr_include_loads(lmp_factory, cells, name):
 def test_frame_variable_substitution(lmp_factory, cells):
     """A multi-word string variable expands into several words of the style line.
 
-    The pair lies along y. Default frame (axis 0 1 0): circumferential, C = 23.35. With the
-    deck's `variable frame string "frame axis 1 0 0"` defined first (the include's `index`
-    line then does nothing), the pair is axial, C = 0.24; the energy scales with C.
+    The pair lies along y. Default frame (axis 0 1 0): circumferential, C = C_c. With the
+    deck's `variable frame string "frame axis 1 0 0"` defined first (the include's
+    declaration then keeps it), the pair is axial, C = C_x; the energy scales with C.
     """
     energies = {}
     for label, pre in [("default", None), ("x", 'variable frame string "frame axis 1 0 0"'),
@@ -531,9 +536,9 @@ def test_frame_variable_substitution(lmp_factory, cells):
         include_system(lmp, cells)
         if pre:
             lmp.command(pre)
-        lmp.command(f"include {PARAMS / 'table3_wmlc_neohookean.in'}")
+        lmp.command(f"include {MODELS / 'table3_wmlc_neohookean.in'}")
         _, energies[label] = forces_energy(lmp)
-    assert energies["x"] == pytest.approx(energies["default"] * 0.24 / 23.35, rel=1e-12)
+    assert energies["x"] == pytest.approx(energies["default"] * T3["C_x"] / T3["C_c"], rel=1e-12)
     # cylinder about z through (1000, yc, 0) with yc the pair's reference midpoint: there
     # e_theta = -y, the pair is circumferential again
     assert energies["cyl"] == pytest.approx(energies["default"], rel=1e-12)
@@ -543,13 +548,13 @@ def test_frame_from_command_line(lmp_factory, cells):
     """-var frame must be one argument; split into words it becomes an index variable."""
     ok = lmp_factory("-var", "frame", "frame axis 1 0 0")
     include_system(ok, cells)
-    ok.command(f"include {PARAMS / 'table3_wmlc_neohookean.in'}")
+    ok.command(f"include {MODELS / 'table3_wmlc_neohookean.in'}")
     assert ok.extract_variable("frame") == "frame axis 1 0 0"
     split = lmp_factory("-var", "frame", "frame", "axis", "1", "0", "0")
     include_system(split, cells)
     # the style line then reads "frame zcont 0.95": the frame kind is what is wrong
     with raises("unknown frame kind 'zcont' (expected axis or cylinder)"):
-        split.command(f"include {PARAMS / 'table3_wmlc_neohookean.in'}")
+        split.command(f"include {MODELS / 'table3_wmlc_neohookean.in'}")
 
 
 def test_reference_without_ghost_yes(lmp_factory):
@@ -558,7 +563,7 @@ def test_reference_without_ghost_yes(lmp_factory):
               "fix Reference all property/atom d2_xref 3", "region b block -100 100 -100 100 -100 100",
               "create_box 1 b", "create_atoms 1 single 0 0 0", "create_atoms 1 single 0 70 0",
               "set group all diameter 72 density 1", "pair_style tunica neohookean",
-              "pair_coeff * * 23.35 0.24"]:
+              T3_PAIR_COEFF]:
         lmp.command(c)
     with raises("the reference positions must reach ghost atoms"):
         lmp.command("run 0 post no")

@@ -5,10 +5,15 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 import reference as ref
-from conftest import setup_cells
-from test_two_cells import scan
+from support import (
+    T3,
+    T3_BOND_COEFF,
+    T3_PAIR_COEFF,
+    T3_PAIR_COEFF_ISO,
+    scan,
+    setup_cells,
+)
 from tunica import lattice
 
 R = 36.0
@@ -30,9 +35,9 @@ def test_fresh_lattice_zero_indentation(lmp_factory, model):
     lattice.create_in_lammps(lmp, lattice.hcp_strip(400.0, 400.0, 200.0), boundary="f f f")
     lmp.command("special_bonds lj/coul 1 1 1")
     lmp.command(f"pair_style tunica {model}")
-    lmp.command("pair_coeff * * 23.35 0.24")
+    lmp.command(T3_PAIR_COEFF)
     lmp.command("bond_style tunica/wlc")
-    lmp.command("bond_coeff 1 8.93e4 1.64e3 1.27 1.10")
+    lmp.command(T3_BOND_COEFF)
     lmp.command("compute c all pair tunica")
     f, pe = finite_state(lmp)
     # overlaps only from the rounding of the lattice positions (d ~ 1e-14 um)
@@ -48,17 +53,17 @@ def test_bond_at_and_beyond_lmax(lmp_factory):
     setup_cells(lmp, [[0, 0, 0], [0, 2 * R, 0]], [R, R], bonds=[(0, 1)],
                 box=([-400, -400, -400], [400, 400, 400]))
     lmp.command("pair_style tunica neohookean")
-    lmp.command("pair_coeff * * 23.35 0.24")
+    lmp.command(T3_PAIR_COEFF)
     lmp.command("bond_style tunica/wlc zcont 0.95")
-    lmp.command("bond_coeff 1 8.93e4 1.64e3 1.27 1.10")
+    lmp.command(T3_BOND_COEFF)
     lmp.command("compute w all tunica/wlc")
-    lmax = 1.27 * 2 * R
+    lmax = T3["lmax_c"] * 2 * R
     z = np.array([0.9, 0.949999, 0.950001, 0.999, 1.0, 1.000001, 1.5, 3.0])
     fr, pe = scan(lmp, z * lmax, np.array([0.0, 1.0, 0.0]))
     assert np.all(np.isfinite(fr)) and np.all(np.isfinite(pe))
     assert np.all(fr < 0) and np.all(np.diff(fr) < 0)  # ever stronger pull
     assert np.all(pe > 0) and np.all(np.diff(pe) > 0)
-    fref, _ = ref.wlc(z * lmax, R, R, 8.93e4, 1.27, zcont=0.95)
+    fref, _ = ref.wlc(z * lmax, R, R, T3["kBT_c"], T3["lmax_c"], zcont=0.95)
     np.testing.assert_allclose(fr, fref, rtol=1e-10)
     # the last configuration (z = 3) is past zcont: counted, and max z reported
     stats = lmp.numpy.extract_compute("w", 0, 1)
@@ -69,9 +74,9 @@ def test_zerror_stops_the_run_when_asked(lmp_factory):
     lmp = lmp_factory()
     setup_cells(lmp, [[0, 0, 0], [0, 2 * R, 0]], [R, R], bonds=[(0, 1)])
     lmp.command("pair_style tunica neohookean")
-    lmp.command("pair_coeff * * 23.35 0.24")
+    lmp.command(T3_PAIR_COEFF)
     lmp.command("bond_style tunica/wlc zerror 1.2")
-    lmp.command("bond_coeff 1 8.93e4 1.64e3 1.27 1.10")
+    lmp.command(T3_BOND_COEFF)
     lmp.command("run 0 post no")
     lmp.command(f"set atom 2 y {1.3 * 1.27 * 2 * R}")
     with pytest.raises(Exception, match=r"stretched to z = x/lmax = 1\.3.* beyond zerror = 1\.2"):
@@ -85,7 +90,7 @@ def test_nearly_coincident_cells(lmp_factory, model, separation):
     setup_cells(lmp, [[0, 0, 0], [0, separation, 0]], [R, R],
                 reference=[[0, 0, 0], [0, 2 * R, 0]])
     lmp.command(f"pair_style tunica {model}")
-    lmp.command("pair_coeff * * 23.35 0.24" if model != "pow" else "pair_coeff * * 7e7 7e6")
+    lmp.command(T3_PAIR_COEFF if model != "pow" else "pair_coeff * * 7e7 7e6")
     f, pe = finite_state(lmp)
     if separation == 0.0:
         assert np.all(f == 0.0)  # no direction: no force, but a finite energy
@@ -99,7 +104,7 @@ def test_neohookean_pole_with_unequal_radii(lmp_factory):
     lmp = lmp_factory()
     setup_cells(lmp, [[0, 0, 0], [0, ri + rj, 0]], [ri, rj])
     lmp.command("pair_style tunica neohookean tguard 0.9")
-    lmp.command("pair_coeff * * 23.35 23.35")
+    lmp.command(T3_PAIR_COEFF_ISO)
     lmp.command("compute c all pair tunica")
     rt = ri * rj / (ri + rj)
     d_pole = (0.75 * np.pi) ** 2 * rt
@@ -118,7 +123,7 @@ def test_neohookean_pole_with_unequal_radii(lmp_factory):
 def test_anisotropy_ratio_1000(lmp_factory):
     """C_c / C_x = 1000 and kBT_c / kBT_x = 1000: still finite, and forces = -grad energy."""
     lmp = lmp_factory()
-    from test_numdiff import perturbed_lattice
+    from support import perturbed_lattice
 
     perturbed_lattice(lmp)
     lmp.command("pair_style tunica neohookean")

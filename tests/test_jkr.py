@@ -4,14 +4,12 @@ list rebuilds and restarts."""
 
 from __future__ import annotations
 
-import subprocess
 from pathlib import Path
 
 import numpy as np
 import pytest
-
 import reference as ref
-from test_parallel import lmp_command
+from support import run_lammps
 from tunica import lattice
 
 R = 36.0
@@ -59,10 +57,7 @@ def run_trace(tmp: Path, name: str, gaps, nprocs=1, grid="* * *", skin=5.0,
     out = tmp / f"{name}.trace"
     deck = SETUP.format(grid=grid, diam=2 * R, E=E, G=GAMMA, skin=skin) + pre + "\n"
     deck += "\n".join(trace_lines(gaps, out, skin_change_at)) + "\n" + post
-    (tmp / f"{name}.in").write_text(deck)
-    proc = subprocess.run(lmp_command(nprocs) + ["-in", f"{name}.in", "-log", "none"],
-                          capture_output=True, text=True, cwd=tmp, timeout=300)
-    assert proc.returncode == 0, proc.stdout[-3000:]
+    run_lammps(tmp, name, deck, nprocs)
     return np.loadtxt(out, ndmin=2)
 
 
@@ -140,10 +135,7 @@ def test_restart_on_the_separation_branch(tmp_path):
     deck = "read_restart first.restart\nfix Reference all property/atom d2_xref 3 i_layer " \
            "ghost yes\nneighbor 5.0 bin\ncompute c all pair tunica\n"
     deck += "\n".join(trace_lines(gaps[cut:], out)) + "\n"
-    (tmp_path / "second.in").write_text(deck)
-    proc = subprocess.run(lmp_command(1) + ["-in", "second.in", "-log", "none"],
-                          capture_output=True, text=True, cwd=tmp_path, timeout=300)
-    assert proc.returncode == 0, proc.stdout[-3000:]
+    run_lammps(tmp_path, "second", deck)
     second = np.loadtxt(out, ndmin=2)
     joined = np.vstack([first, second])
     # the cumulative broken-contact counter restarts at 0 with the new pair style instance

@@ -6,14 +6,13 @@ Units um.
 
 from __future__ import annotations
 
-import ctypes
 import gzip
-import importlib.metadata as md
 import math
 
 import numpy as np
 import pytest
-
+from support import INPUTS
+from tunica import formats
 from tunica import lattice as lat
 from tunica.cli_lattice import main as cli_main
 
@@ -272,7 +271,7 @@ def parse_data(path):
 def test_data_file_round_trip(tmp_path, small_strip, name):
     s = small_strip
     path = tmp_path / name
-    lat.write_data(s, path, comment="test\nstrip")
+    formats.write_data(s, path, comment="test\nstrip")
     if name.endswith(".gz"):
         with open(path, "rb") as f:
             assert f.read(2) == b"\x1f\x8b"
@@ -294,7 +293,7 @@ def test_data_file_round_trip(tmp_path, small_strip, name):
 def test_data_file_types(tmp_path, small_strip):
     s = lat.Lattice(**{**small_strip.__dict__, "atom_type": 1 + small_strip.layer,
                        "bond_type": None})
-    lat.write_data(s, tmp_path / "t.data")
+    formats.write_data(s, tmp_path / "t.data")
     head, _, sec = parse_data(tmp_path / "t.data")
     assert head["atom types"] == s.n_layers
     np.testing.assert_array_equal(sec["Atoms"][:, 2], 1 + s.layer)
@@ -334,23 +333,9 @@ def test_cli_error(tmp_path, capsys):
 # --------------------------------------------------------------------------------------------
 # LAMMPS
 # --------------------------------------------------------------------------------------------
-def _new_lammps():
-    """A quiet LAMMPS instance, preloading the MPICH wheel's libmpi (skip without lammps)."""
-    lammps = pytest.importorskip("lammps")
-    try:
-        libs = [f for f in md.files("mpich") or [] if f.name.startswith("libmpi.so.")]
-    except md.PackageNotFoundError:
-        libs = []
-    if libs:
-        ctypes.CDLL(str(libs[0].locate()), mode=ctypes.RTLD_GLOBAL)
-    return lammps.lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
-
-
 @pytest.fixture
-def lmp():
-    instance = _new_lammps()
-    yield instance
-    instance.close()
+def lmp(lmp_factory):
+    return lmp_factory()
 
 
 def check_in_lammps(lmp, lattice):
@@ -377,9 +362,9 @@ def check_in_lammps(lmp, lattice):
 @pytest.mark.parametrize("name", ["s.data", "s.data.gz"])
 def test_lammps_reads_data_file(tmp_path, lmp, small_strip, name):
     path = tmp_path / name
-    lat.write_data(small_strip, path)
-    for cmd in lat.setup_commands("f f f"):
-        lmp.command(cmd)
+    formats.write_data(small_strip, path)
+    lmp.file(str(INPUTS / "system" / "cells.in"))  # the decks' cell system
+    lmp.command("boundary f f f")
     lmp.command(f"read_data {path} fix Reference NULL Reference")
     check_in_lammps(lmp, small_strip)
 

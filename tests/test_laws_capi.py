@@ -6,9 +6,9 @@ import ctypes
 
 import numpy as np
 import pytest
-
 import reference as ref
 from support import Laws
+
 
 @pytest.fixture(scope="module")
 def laws():

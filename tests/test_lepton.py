@@ -1,37 +1,25 @@
 """Independent check with stock LAMMPS styles: the same isotropic lattice computed with
-pair_style lepton/sphere and bond_style lepton (expressions written from MODEL.md) must give the
-same forces, energies and virial as pair tunica and bond tunica/wlc.
-
-Lepton resolves a sub-expression only from definitions that follow it, hence the order of the
-definitions after the first ";"."""
+pair_style lepton/sphere and bond_style lepton (the expressions of tunica.stock, written from
+MODEL.md) must give the same forces, energies and virial as pair tunica and bond tunica/wlc."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from test_numdiff import perturbed_lattice
+from support import T3, T3_PAIR_COEFF_ISO, perturbed_lattice
+from tunica import stock
 
 R = 36.0
-KBT, LMAX_RATIO = 8.93e4, 1.27
-# contact radius, indentation and effective radius of a pair (radi, radj per atom)
-GEOM = "a=sqrt(rt*d); d=max(radi+radj-r,0); rt=radi*radj/(radi+radj)"
+KBT, LMAX_RATIO = T3["kBT_c"], T3["lmax_c"]
 LEPTON = {
-    "hertz": ("pair_coeff * * 170.0 170.0", f"(8/15)*170.0*a*d^2; {GEOM}"),
-    "neohookean/taylor": (
-        "pair_coeff * * 23.35 23.35",
-        "16*23.35/rt^2*(a^5/5+(2/9)*a^6/(pi*rt)+(64/189)*a^7/(pi*rt)^2+(40/81)*a^8/(pi*rt)^3);"
-        f" pi=3.14159265358979323846; {GEOM}"),
-    # plain lepton: lepton/sphere evaluates its energy offset at the cutoff with zero radii,
-    # which makes 1/(radi+radj) infinite
-    "pow": ("pair_coeff * * 7e7 7e7 cut 1.0", f"7e7/r-7e7/{2 * R}"),
+    "hertz": ("pair_coeff * * 170.0 170.0", stock.hertz_energy(170.0)),
+    "neohookean/taylor": (T3_PAIR_COEFF_ISO, stock.neohookean_taylor_energy(T3["C_c"])),
+    "pow": ("pair_coeff * * 7e7 7e7 cut 1.0", stock.power_law_energy(7e7, 2 * R)),
 }
 
 
 def wlc_bond_expression(lmax):
-    # bond lepton passes r - r0; r0 = 2R and its default auto_offset makes U(2R) = 0,
-    # which is where bond tunica/wlc puts its zero too
-    return f"{KBT}*z^2*(3-2*z)/(1-z); z=(r+{2 * R})/{lmax}"
+    return stock.wlc_bond_energy(KBT, lmax, 2 * R)
 
 
 @pytest.mark.parametrize("model", list(LEPTON))

@@ -5,32 +5,17 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from tunica import lattice
+from support import perturbed_lattice, table3_bond, table3_pair
 
 STYLES = {
     "hertz": ("pair_style tunica hertz", "pair_coeff * * 170.0 17.0"),
-    "neohookean": ("pair_style tunica neohookean", "pair_coeff * * 23.35 0.24"),
-    "neohookean/taylor": ("pair_style tunica neohookean/taylor", "pair_coeff * * 23.35 0.24"),
+    "neohookean": tuple(table3_pair("neohookean")),
+    "neohookean/taylor": tuple(table3_pair("neohookean/taylor")),
     "pow": ("pair_style tunica pow", "pair_coeff * * 7e7 2e7 cut 1.0"),
-    "wlc dynamic": ("pair_style tunica neohookean wlc yes",
-                    "pair_coeff * * 23.35 0.24 8.93e4 1.64e3 1.27 1.10"),
+    "hooke": ("pair_style tunica hooke", "pair_coeff * * 400.0 150.0"),
+    "wlc dynamic": tuple(table3_pair("neohookean", wlc=True)),
 }
-BOND = ("bond_style tunica/wlc", "bond_coeff 1 8.93e4 1.64e3 1.27 1.10")
-
-
-def perturbed_lattice(lmp, amplitude=3.0, seed=4321, compress=0.93):
-    """A small strip, compressed so that most pairs overlap, then randomly perturbed [um]."""
-    lat = lattice.hcp_strip(length=400.0, width=400.0, thickness=200.0)
-    lattice.create_in_lammps(lmp, lat, boundary="f f f")
-    lmp.command("special_bonds lj/coul 1 1 1")
-    # scale positions about the origin (the strip is centred there)
-    lmp.command(f"variable sx atom x*{compress}")
-    lmp.command(f"variable sy atom y*{compress}")
-    lmp.command(f"variable sz atom z*{compress}")
-    lmp.command("set group all x v_sx y v_sy z v_sz")
-    lmp.command(f"displace_atoms all random {amplitude} {amplitude} {amplitude} {seed} units box")
-    return lat
+BOND = tuple(table3_bond())
 
 
 @pytest.mark.parametrize("name", list(STYLES))

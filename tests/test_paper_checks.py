@@ -4,10 +4,15 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 import reference as ref
-from conftest import setup_cells
-from support import Laws
+from support import (
+    T3,
+    T3_BOND_COEFF,
+    T3_PAIR_COEFF,
+    T3_PAIR_COEFF_ISO,
+    Laws,
+    setup_cells,
+)
 
 R = 36.0
 
@@ -34,9 +39,9 @@ def test_two_cell_equilibrium_table3(lmp_factory, model, direction, expected, to
     e = np.array([0.0, 1.0, 0.0]) if direction == "circumferential" else np.array([1.0, 0, 0])
     setup_cells(lmp, [[0, 0, 0], 2 * R * e], [R, R], bonds=[(0, 1)])
     lmp.command(f"pair_style tunica {model}")
-    lmp.command("pair_coeff * * 23.35 0.24")
+    lmp.command(T3_PAIR_COEFF)
     lmp.command("bond_style tunica/wlc")
-    lmp.command("bond_coeff 1 8.93e4 1.64e3 1.27 1.10")
+    lmp.command(T3_BOND_COEFF)
     lmp.command("neighbor 5.0 bin")
     lmp.command("min_style cg")
     lmp.command("minimize 0 1e-9 10000 100000")
@@ -44,7 +49,8 @@ def test_two_cell_equilibrium_table3(lmp_factory, model, direction, expected, to
     d = 2 * R - np.linalg.norm(x[1] - x[0])
     assert d / R == pytest.approx(expected, abs=tol)
     # the same root from the numpy reference
-    pc = (23.35, 8.93e4, 1.27) if direction == "circumferential" else (0.24, 1.64e3, 1.10)
+    s = "c" if direction == "circumferential" else "x"
+    pc = (T3[f"C_{s}"], T3[f"kBT_{s}"], T3[f"lmax_{s}"])
     from scipy.optimize import brentq
 
     repulsion = ref.neohookean if model == "neohookean" else ref.neohookean_taylor
@@ -64,10 +70,10 @@ def test_cell_size_scaling_of_pair_equilibrium(lmp_factory):
         lmp = lmp_factory()
         setup_cells(lmp, [[0, 0, 0], [0, 2 * radius, 0]], [radius, radius], bonds=[(0, 1)])
         lmp.command("pair_style tunica neohookean")
-        lmp.command("pair_coeff * * 23.35 23.35")
+        lmp.command(T3_PAIR_COEFF_ISO)
         lmp.command("bond_style tunica/wlc")
-        kbt = 8.93e4 * (radius / 36.0) ** 3
-        lmp.command(f"bond_coeff 1 {kbt} {kbt} 1.27 1.27")
+        kbt = T3["kBT_c"] * (radius / 36.0) ** 3
+        lmp.command(f"bond_coeff 1 {kbt} {kbt} {T3['lmax_c']} {T3['lmax_c']}")
         lmp.command("neighbor 2.0 bin")
         lmp.command("minimize 0 1e-10 10000 100000")
         x = np.asarray(lmp.numpy.extract_atom("x"))

@@ -3,23 +3,14 @@ all must reproduce the serial energies and forces of the same perturbed lattice 
 
 from __future__ import annotations
 
-import os
-import shutil
-import subprocess
 from pathlib import Path
 
 import numpy as np
 import pytest
+from support import run_lammps, table3_bond, table3_pair
+from tunica import formats, lattice
 
-from tunica import lattice
-
-MODEL = """
-special_bonds lj/coul 1 1 1
-pair_style tunica neohookean
-pair_coeff * * 23.35 0.24
-bond_style tunica/wlc
-bond_coeff 1 8.93e4 1.64e3 1.27 1.10
-"""
+MODEL = "\n".join(["special_bonds lj/coul 1 1 1"] + table3_pair() + table3_bond())
 
 DECK = """
 units micro
@@ -43,21 +34,11 @@ write_dump all custom {out}.dump id fx fy fz modify sort id format float %.17g
 """
 
 
-def lmp_command(nprocs: int) -> list[str]:
-    lmp = shutil.which("lmp")
-    assert lmp, "lmp (from the lammps wheel) must be on PATH"
-    return ["mpiexec", "-n", str(nprocs), lmp] if nprocs > 1 else [lmp]
-
-
 def run_deck(tmp: Path, name: str, nprocs: int = 1, **kw) -> tuple[np.ndarray, np.ndarray]:
     opts = dict(boundary="f f f", newton="on", grid="* * *", data=tmp / "strip.data",
                 model=MODEL, shift="", before="", after="", out=tmp / name)
     opts.update(kw)
-    deck = tmp / f"{name}.in"
-    deck.write_text(DECK.format(**opts))
-    proc = subprocess.run(lmp_command(nprocs) + ["-in", str(deck), "-log", "none", "-nocite"],
-                          capture_output=True, text=True, cwd=tmp, timeout=300)
-    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    run_lammps(tmp, name, DECK.format(**opts), nprocs)
     thermo = np.array((tmp / f"{name}.thermo").read_text().split(), float)
     dump = np.loadtxt(tmp / f"{name}.dump", skiprows=9)
     return thermo, dump
@@ -68,7 +49,7 @@ def strip(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("parallel")
     lat = lattice.hcp_strip(length=2000.0, width=1200.0, thickness=320.0)
     assert 2000 < lat.n_atoms < 5000
-    lattice.write_data(lat, tmp / "strip.data")
+    formats.write_data(lat, tmp / "strip.data")
     serial = run_deck(tmp, "serial")
     return tmp, serial
 
@@ -113,10 +94,7 @@ run 0 post no
 print "$(pe:%.17g) $(evdwl:%.17g) $(ebond:%.17g) $(pxx:%.17g) $(pyy:%.17g) $(pzz:%.17g) $(pxy:%.17g)" file {tmp / name}.thermo
 write_dump all custom {tmp / name}.dump id fx fy fz modify sort id format float %.17g
 """
-    (tmp / f"{name}.in").write_text(deck)
-    proc = subprocess.run(lmp_command(1) + ["-in", f"{name}.in", "-log", "none"],
-                          capture_output=True, text=True, cwd=tmp, timeout=300)
-    assert proc.returncode == 0, proc.stdout[-3000:]
+    run_lammps(tmp, name, deck)
     return (np.array((tmp / f"{name}.thermo").read_text().split(), float),
             np.loadtxt(tmp / f"{name}.dump", skiprows=9))
 

@@ -6,14 +6,11 @@ images of the reference positions that ghost atoms carry."""
 
 from __future__ import annotations
 
-import subprocess
-
 import numpy as np
 import pytest
 from scipy.spatial import cKDTree
-
-from tunica import lattice
-from test_parallel import lmp_command
+from support import run_lammps, table3_bond, table3_pair
+from tunica import formats, lattice
 
 R = 36.0
 
@@ -44,10 +41,7 @@ processors {grid}
 fix Reference all property/atom d2_xref 3 i_layer ghost yes
 read_data {data} fix Reference NULL Reference
 special_bonds lj/coul 1 1 1
-pair_style tunica neohookean
-pair_coeff * * 23.35 0.24
-bond_style tunica/wlc
-bond_coeff 1 8.93e4 1.64e3 1.27 1.10
+{model}
 neighbor 10.0 bin
 run 0 post no
 # homogeneous strain after the reference box was recorded: compress y, stretch x
@@ -69,13 +63,11 @@ def test_periodic_lattice_is_homogeneous(tmp_path, nprocs, grid, shift):
     nb = np.bincount(lat.bonds.ravel(), minlength=lat.n_atoms)
     inner = lat.layer == 1
     assert np.all(nb[inner] == 12)
-    lattice.write_data(lat, tmp_path / "p.data")
-    deck = tmp_path / "p.in"
-    deck.write_text(DECK.format(grid=grid, data=tmp_path / "p.data", shift=shift,
-                                out=tmp_path / "p.dump"))
-    proc = subprocess.run(lmp_command(nprocs) + ["-in", str(deck), "-log", "none"],
-                          capture_output=True, text=True, cwd=tmp_path, timeout=300)
-    assert proc.returncode == 0, proc.stdout[-3000:]
+    formats.write_data(lat, tmp_path / "p.data")
+    run_lammps(tmp_path, "p", DECK.format(grid=grid, data=tmp_path / "p.data", shift=shift,
+                                          out=tmp_path / "p.dump",
+                                          model="\n".join(table3_pair() + table3_bond())),
+               nprocs)
     d = np.loadtxt(tmp_path / "p.dump", skiprows=9)
     middle = d[d[:, 1] == 1]  # the middle layer: 12 neighbours, all cells equivalent
     pe = middle[:, 2]

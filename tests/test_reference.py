@@ -461,3 +461,31 @@ def test_params_units():
     assert ref.PARAMS["jkr_sec41"]["gamma"] == pytest.approx(750.0)
     assert ref.PARAMS["residual_outer_layer"]["kBT_c"] == pytest.approx(9.38e4)
     assert ref.scale_kBT(T3["kBT_c"], 18.0) == pytest.approx(T3["kBT_c"] / 8)
+
+
+def test_model_files_hold_the_papers_values():
+    """inputs/models/*.in (the files the decks, tests and benchmarks use) carry the paper's
+    numbers as transcribed independently in reference.PARAMS (paper units x the conversions)"""
+    from tunica import models
+
+    t3 = models.parameters("table3_wmlc_neohookean")
+    assert {k: t3[k] for k in ("kBT_c", "kBT_x", "C_c", "C_x", "lmax_c", "lmax_x")} == \
+        pytest.approx({k: T3[k] for k in ("kBT_c", "kBT_x", "C_c", "C_x")}
+                      | {"lmax_c": T3["lmax_ratio_c"], "lmax_x": T3["lmax_ratio_x"]}, rel=1e-15)
+    assert models.parameters("table3_wmlc_taylor") == t3
+    t1 = models.parameters("table1_wmlc_hertz")
+    p1 = ref.PARAMS["table1_wmlc_hertz"]
+    assert (t1["kBT"], t1["lmax"], t1["C"]) == pytest.approx((p1["kBT"], p1["lmax_ratio"],
+                                                             p1["C"]), rel=1e-15)
+    pw = models.parameters("wmlc_pow")
+    pp = ref.PARAMS["wmlc_pow"]
+    assert (pw["kBT"], pw["lmax"], pw["k2"]) == pytest.approx((pp["kBT"], pp["lmax_ratio"],
+                                                              pp["k2"]), rel=1e-15)
+    for name in ("jkr_table1", "jkr_sec41"):
+        m = models.parameters(name)
+        assert (m["E"], m["gamma"]) == pytest.approx((ref.PARAMS[name]["E"],
+                                                      ref.PARAMS[name]["gamma"]), rel=1e-15)
+    outer = models.parameters("residual_outer_layer")
+    assert (outer["kBT_c_outer"], outer["kBT_x_outer"]) == pytest.approx(
+        (ref.PARAMS["residual_outer_layer"]["kBT_c"], ref.PARAMS["residual_outer_layer"]["kBT_x"]),
+        rel=1e-15)

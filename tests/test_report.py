@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from test_stretch import SMALL, run_deck
-from tunica import experiment, report
+from support import SMALL
+from support import run_stretch_deck as run_deck
+from tunica import experiment
+from tunica.scenes.stretch import report
 
 
 @pytest.fixture(scope="module")

@@ -1,21 +1,22 @@
-"""The stretch decks with the paper's section 4.1 JKR model (inputs/params/jkr_sec41.in: JKR
+"""The stretch decks with the paper's section 4.1 JKR model (inputs/models/jkr_sec41.in: JKR
 adhesive contact alone, no wlc bonds), stretched until the sample ruptures; on the small sample
 of test_stretch.py (600 x 400 x 150 um, 90 cells: well under a second per run)."""
 
 from __future__ import annotations
 
 import math
+import shutil
 import subprocess
 from pathlib import Path
 
 import numpy as np
 import pytest
+from support import INPUTS, SMALL
+from support import run_stretch_deck as run_deck
+from support import run_stretch_python as run_python
+from tunica.scenes.stretch.result import COLUMNS
 
-from test_stretch import INPUTS, SMALL, lmp_command, run_deck, run_python
-from tunica import stretch
-from tunica.stretch import StretchConfig, load_result, read_dat
-
-JKR = str(INPUTS / "params" / "jkr_sec41.in")
+JKR = "jkr_sec41"
 # ftol 1e-2 nN: tight against the JKR forces (F_cr = 3 pi gamma Rt = 1.3e5 nN), still fast
 SETTINGS = dict(model=JKR, ftol=1e-2, dlambda=0.02, lambda_max=1.4)
 
@@ -78,7 +79,7 @@ def test_contacts_break(jkr):
 
 def test_no_nan_and_no_wlc_columns(jkr):
     """same column layout as the wmlc models: n_beyond 0 and z_max nan (no wlc bonds)"""
-    for name in stretch.COLUMNS:
+    for name in COLUMNS.values():
         if name == "z_max":
             continue
         assert np.all(np.isfinite(getattr(jkr, name))), name
@@ -100,7 +101,7 @@ def test_every_increment_converges(jkr, jkr_py):
 
 def test_python_run_identical(jkr, jkr_py):
     assert jkr_py.status == "ruptured" and len(jkr_py) == len(jkr)
-    for name in stretch.COLUMNS:
+    for name in COLUMNS.values():
         if name in ("wall", "wall_total"):
             continue
         a, b = getattr(jkr, name), getattr(jkr_py, name)
@@ -150,30 +151,15 @@ def test_wmlc_columns(tmp):
     assert math.isnan(res.lambda_rupture)
 
 
-def test_reads_legacy_dat(tmp, jkr):
-    """a .dat file of the 18-column layout (before n_contacts, n_broken) still loads"""
-    src = (tmp / "jkr.dat").read_text().splitlines()
-    lines = [" ".join(ln.split()[:18]) if not ln.startswith("#") else ln for ln in src]
-    (tmp / "legacy.dat").write_text("\n".join(lines) + "\n")
-    _, table, status = read_dat(tmp / "legacy.dat")
-    assert table.shape == (len(jkr), len(stretch.COLUMNS)) and status == "ruptured"
-    old = load_result(tmp / "legacy")
-    np.testing.assert_array_equal(old.sigma, jkr.sigma)
-    assert np.all(old.n_contacts == -1) and np.all(old.n_broken == -1)
-
-
-def test_config_rupture_drop_and_wlc_bonds():
-    with pytest.raises(ValueError, match="rupture_drop"):
-        StretchConfig(rupture_drop=1.0).validate()
-    v = StretchConfig(rupture_drop=0.25, wlc_bonds=False, inputs_dir=INPUTS).variables()
-    assert v["rupture_drop"] == "0.25" and v["wlc_bonds"] == "0"
-    assert "rupture_drop" not in StretchConfig(inputs_dir=INPUTS).variables()
+def test_rupture_drop_is_checked(tmp):
+    with pytest.raises(ValueError, match=r"rupture_drop = 1.0 must lie in \[0,1\)"):
+        run_python(tmp, "bad_py", **SMALL, model=JKR, rupture_drop=1.0)
 
 
 def test_deck_rejects_bad_rupture_drop(tmp):
-    cfg = StretchConfig(out=str(tmp / "bad"), datadir=str(tmp / "data"), inputs_dir=INPUTS,
-                        **SMALL, model=JKR, rupture_drop=1.5)
-    proc = subprocess.run(lmp_command() + ["-in", str(cfg.deck()), "-log", "none", "-nocite"]
-                          + cfg.cmdargs(), capture_output=True, text=True, cwd=tmp, timeout=120)
+    proc = subprocess.run([shutil.which("lmp"), "-in", str(INPUTS / "stretch_circ.in"), "-log",
+                           "none", "-nocite", "-var", "out", str(tmp / "bad"), "-var", "model",
+                           JKR, "-var", "rupture_drop", "1.5"],
+                          capture_output=True, text=True, cwd=tmp, timeout=120)
     assert proc.returncode != 0
-    assert "rupture_drop = 1.5 must be in [0, 1)" in proc.stdout
+    assert "deck variable rupture_drop = 1.5 must lie in [0,1)" in proc.stdout

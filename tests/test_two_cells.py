@@ -5,16 +5,18 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 import reference as ref
-from conftest import setup_cells
+from support import T3, T3_PAIR_COEFF, scan, setup_cells
 
 RADII = [(36.0, 36.0), (36.0, 22.0)]
 # (pair_style model, reference function, p_c, p_x)
 REPULSION = {
     "hertz": (ref.hertz, 170.0, 17.0),
-    "neohookean": (ref.neohookean, 23.35, 0.24),
-    "neohookean/taylor": (ref.neohookean_taylor, 23.35, 0.24),
+    "neohookean": (ref.neohookean, T3["C_c"], T3["C_x"]),
+    "neohookean/taylor": (ref.neohookean_taylor, T3["C_c"], T3["C_x"]),
+    # the example model (tunica_models.h), not in MODEL.md: F = k d, U = k d^2 / 2
+    "hooke": (lambda x, ri, rj, k: (k * (ri + rj - x), 0.5 * k * (ri + rj - x) ** 2), 400.0,
+              150.0),
     "pow": (ref.pow_law, 7e7, 2e7),
 }
 ANGLES = [0.0, 35.0, 90.0]  # degrees between the reference pair vector and circumferential y
@@ -23,25 +25,6 @@ ANGLES = [0.0, 35.0, 90.0]  # degrees between the reference pair vector and circ
 def direction(alpha_deg):
     a = np.radians(alpha_deg)
     return np.array([np.sin(a), np.cos(a), 0.0])
-
-
-def scan(lmp, distances, e_dir):
-    """Place cell 2 at each distance from cell 1 along e_dir; return (F along e_dir on 2, pe)."""
-    out = []
-    ids = np.asarray(lmp.numpy.extract_atom("id"))
-    x1 = np.array(lmp.numpy.extract_atom("x")[np.argsort(ids)][0], copy=True)
-    for r in distances:
-        x2 = x1 + r * e_dir
-        lmp.command(f"set atom 2 x {float(x2[0])!r} y {float(x2[1])!r} z {float(x2[2])!r}")
-        lmp.command("run 0 post no")
-        ids = np.asarray(lmp.numpy.extract_atom("id"))
-        f = np.asarray(lmp.numpy.extract_atom("f"))[np.argsort(ids)]
-        out.append((f[1] @ e_dir, lmp.get_thermo("pe"), f[0] + f[1]))
-    fr = np.array([o[0] for o in out])
-    pe = np.array([o[1] for o in out])
-    net = np.array([o[2] for o in out])
-    np.testing.assert_allclose(net, 0.0, atol=1e-9 * max(np.abs(fr).max(), 1.0))
-    return fr, pe
 
 
 @pytest.mark.parametrize("ri,rj", RADII)
@@ -79,7 +62,7 @@ def test_pair_scan(lmp_factory, model, ri, rj, aniso):
 @pytest.mark.parametrize("ri,rj", RADII)
 @pytest.mark.parametrize("aniso", [False, True])
 def test_bond_scan(lmp_factory, ri, rj, aniso):
-    kc, kx, lc, lx = 8.93e4, 1.64e3, 1.27, 1.10
+    kc, kx, lc, lx = T3["kBT_c"], T3["kBT_x"], T3["lmax_c"], T3["lmax_x"]
     if not aniso:
         kx, lx = kc, lc
     lmp = lmp_factory()
@@ -109,13 +92,14 @@ def test_dynamic_wlc_pair_scan(lmp_factory):
     lmp = lmp_factory()
     setup_cells(lmp, [[0, 0, 0], [0, 72.0, 0]], [ri, rj])
     lmp.command("pair_style tunica neohookean wlc yes")
-    lmp.command("pair_coeff * * 23.35 23.35 8.93e4 8.93e4 1.27 1.27")
-    lmax = 1.27 * 72.0
+    c, kbt, ratio = T3["C_c"], T3["kBT_c"], T3["lmax_c"]
+    lmp.command(f"pair_coeff * * {c} {c} {kbt} {kbt} {ratio} {ratio}")
+    lmax = ratio * 72.0
     x = np.linspace(0.5, 0.999, 60) * lmax
     fr, pe = scan(lmp, x, np.array([0.0, 1.0, 0.0]))
-    fn, un = ref.neohookean(x, ri, rj, 23.35)
-    fw, uw = ref.wlc(x, ri, rj, 8.93e4, 1.27, zcont=0.95)
-    _, ucut = ref.wlc(np.array([lmax]), ri, rj, 8.93e4, 1.27, zcont=0.95)
+    fn, un = ref.neohookean(x, ri, rj, c)
+    fw, uw = ref.wlc(x, ri, rj, kbt, ratio, zcont=0.95)
+    _, ucut = ref.wlc(np.array([lmax]), ri, rj, kbt, ratio, zcont=0.95)
     np.testing.assert_allclose(fr, fn + fw, rtol=1e-9)
     np.testing.assert_allclose(pe, un + uw - ucut[0], rtol=1e-9, atol=1e-10 * abs(ucut[0]))
 
@@ -129,12 +113,13 @@ def test_cylinder_frame(lmp_factory):
     m = 1400.0 * np.array([0.0, np.cos(phi), np.sin(phi)])
     et = np.array([0.0, -np.sin(phi), np.cos(phi)])
     p1, p2 = m - 36.0 * et, m + 36.0 * et
-    for frame, p_expected in [("frame cylinder 1 0 0 0 0 0", 23.35),
-                              ("frame axis 0 1 0", 0.24 + (23.35 - 0.24) * abs(et[1]))]:
+    c, x_ = T3["C_c"], T3["C_x"]
+    for frame, p_expected in [("frame cylinder 1 0 0 0 0 0", c),
+                              ("frame axis 0 1 0", x_ + (c - x_) * abs(et[1]))]:
         lmp.command("clear")
         setup_cells(lmp, [p1, p2], [36.0, 36.0])
         lmp.command(f"pair_style tunica neohookean {frame}")
-        lmp.command("pair_coeff * * 23.35 0.24")
+        lmp.command(T3_PAIR_COEFF)
         x = np.array([60.0, 66.0])
         fr, _ = scan(lmp, x, et)
         np.testing.assert_allclose(fr, ref.neohookean(x, 36.0, 36.0, p_expected)[0], rtol=1e-10)

@@ -24,23 +24,43 @@ def plugin_path() -> Path:
     return Path(plugin_dir()) / PLUGIN_NAME
 
 
+def mpi_library() -> Path | None:
+    """The MPICH wheel's libmpi.so.<N>, or None without that wheel (a LAMMPS built without
+    MPI, or a system MPI already on the loader path)."""
+    import importlib.metadata as md
+
+    try:
+        files = md.files("mpich") or []
+    except md.PackageNotFoundError:
+        return None
+    # the versioned library: the wheel's plain libmpi.so is a linker stub, not loadable
+    for f in files:
+        if f.name.startswith("libmpi.so.") and f.name[len("libmpi.so."):].isdigit():
+            return Path(f.locate()).resolve()
+    return None
+
+
+def mpi_libdir() -> str | None:
+    """The folder of :func:`mpi_library`, for LD_LIBRARY_PATH."""
+    lib = mpi_library()
+    return str(lib.parent) if lib else None
+
+
 def load_mpi() -> None:
     """Load the MPICH wheel's libmpi globally, so liblammps can resolve its MPI symbols.
 
     The LAMMPS wheel links libmpi.so.12 but carries no path to it; without this,
     ``lammps.lammps()`` fails with "libmpi.so.12: cannot open shared object file".
     """
-    import importlib.metadata as md
+    lib = mpi_library()
+    if lib is not None:
+        ctypes.CDLL(str(lib), mode=ctypes.RTLD_GLOBAL)
 
-    try:
-        files = md.files("mpich") or []
-    except md.PackageNotFoundError:
-        return  # a LAMMPS built without MPI, or a system MPI already on the loader path
-    # the versioned library: the wheel's plain libmpi.so is a linker stub, not loadable
-    for f in files:
-        if f.name.startswith("libmpi.so.") and f.name[len("libmpi.so."):].isdigit():
-            ctypes.CDLL(str(f.locate()), mode=ctypes.RTLD_GLOBAL)
-            return
+
+def inputs_dir() -> Path:
+    """The decks and include files installed with the package (what the plugin's LAMMPS
+    variable ``tunica_inputs`` names when the deck being run is not in such a folder)."""
+    return Path(plugin_dir()) / "inputs"
 
 
 def add_to_plugin_path() -> None:

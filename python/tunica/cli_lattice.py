@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import sys
 
+from . import formats
 from . import lattice as lat
 
 
@@ -56,7 +57,7 @@ def main(argv: list[str] | None = None) -> int:
     kwargs = {k: v for k, v in args.items() if v is not None}
     try:
         lattice = BUILDERS[geometry](**kwargs)
-        lat.write_data(lattice, output)
+        formats.write_data(lattice, output)
     except (ValueError, OSError) as err:
         print(f"ERROR: {err}", file=sys.stderr)
         return 2

@@ -2,9 +2,9 @@
 
 Holzapfel, Sommer, Gasser, Regitnig (2005), Am J Physiol Heart Circ Physiol 289:H2048-H2058:
 Cauchy stress against stretch of the media of a human left anterior descending coronary
-artery, circumferential strip (loading branch). The table is read from a CSV file (the default
-is the copy in the project's shared data folder, ``../shared/data``); the Demiray fit of that
-table is built in as a closed form.
+artery, circumferential strip (loading branch). The table ships with the package
+(``tunica/data/``, with its citation and digitisation note); any other table can be given by
+path. The Demiray fit of the table is built in as a closed form.
 """
 
 from __future__ import annotations
@@ -47,37 +47,25 @@ def demiray_curve(stretch_max: float = 1.33, n: int = 200) -> Curve:
     return Curve(lam, demiray_stress(lam), "Demiray fit (a = 17.15 kPa, b = 7.26)")
 
 
-def default_csv_path() -> Path | None:
-    """The shared experimental table, if present: $TUNICA_DATA, else ../shared/data beside the
-    working directory (the project's layout)."""
-    candidates = []
-    if os.environ.get("TUNICA_DATA"):
-        candidates.append(Path(os.environ["TUNICA_DATA"]) / DEFAULT_CSV)
-    candidates.append(Path.cwd().parent / "shared" / "data" / DEFAULT_CSV)
-    for path in candidates:
-        if path.is_file():
-            return path
-    return None
+def default_csv_path() -> Path:
+    """The experimental table shipped with the package (tunica/data/)."""
+    return Path(__file__).resolve().parent / "data" / DEFAULT_CSV
 
 
 def load_curve(path: str | os.PathLike | None = None, label: str | None = None) -> Curve:
     """Read a stress-stretch table: a CSV with a header line and columns stretch, Cauchy stress
-    [kPa]. `path` None reads the default shared table.
+    [kPa]. `path` None reads the table shipped with the package.
 
     Raises
     ------
     FileNotFoundError
-        If `path` is None and the default table is not present, or `path` does not exist.
+        If `path` does not exist.
     ValueError
         If the file does not hold two numeric columns with stretch >= 1 increasing.
     """
-    if path is None:
-        path = default_csv_path()
-        if path is None:
-            raise FileNotFoundError(
-                f"the default experimental table {DEFAULT_CSV} was not found in $TUNICA_DATA or "
-                f"../shared/data; pass its path")
-    path = Path(path)
+    path = default_csv_path() if path is None else Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"no experimental table {path}")
     data = np.genfromtxt(path, delimiter=",", skip_header=1)
     if data.ndim != 2 or data.shape[1] < 2 or not np.all(np.isfinite(data[:, :2])):
         raise ValueError(f"{path}: expected a header line and two numeric columns "
@@ -89,14 +77,11 @@ def load_curve(path: str | os.PathLike | None = None, label: str | None = None) 
 
 
 def reference_curve(path: str | os.PathLike | None = None) -> Curve:
-    """The experimental table if available (`path`, else the shared default), else the
-    built-in Demiray closed form."""
+    """The experimental table `path`, else the one shipped with the package (Holzapfel et al.
+    2005, media, circumferential)."""
     if path is not None:
         return load_curve(path)
-    try:
-        return load_curve(None, "Holzapfel et al. 2005, media, circumferential")
-    except FileNotFoundError:
-        return demiray_curve()
+    return load_curve(None, "Holzapfel et al. 2005, media, circumferential")
 
 
 def relative_error(model_stretch: np.ndarray, model_stress: np.ndarray, reference: Curve,

@@ -14,14 +14,13 @@ at 0, 60, 120, ... degrees from the circumferential axis; layers are ``layer_spa
 
 Static bonds join every pair of touching cells (centre distance <= (Ri + Rj)(1 + tol)).
 
-Data files are written for ``atom_style bpm/sphere``, ``units micro``, with the reference
-configuration and layer index in a ``Reference`` section read by
-``fix Reference all property/atom d2_xref 3 i_layer ghost yes`` (see :func:`setup_commands`).
+Data files of lattices are written by :func:`tunica.formats.write_data`, for
+``atom_style bpm/sphere``, ``units micro``, with the reference configuration and layer index in
+a ``Reference`` section read into ``fix Reference`` (``inputs/system/cells.in``).
 """
 
 from __future__ import annotations
 
-import gzip
 import math
 import os
 import tempfile
@@ -34,7 +33,6 @@ from scipy.spatial import cKDTree
 GEOMETRIES = ("strip", "ring", "tube")
 STRIP_TOL = 1e-6  # relative bond tolerance of the exact planar lattice
 BENT_TOL = 0.03  # default relative bond tolerance of bent lattices (ring, tube)
-DENSITY = 1.0  # pg/um^3
 DEFAULT_PAD = 0.5  # box padding on each side, as a fraction of the sample extent
 MIN_PAD_RADII = 4.0  # ... but at least this many cell radii
 FIT_EPS = 1e-9  # relative slack when deciding whether cells fit in a length
@@ -564,94 +562,17 @@ def _bent_lattice(geometry: str, inner_radius: float, thickness: float, length: 
 
 
 # --------------------------------------------------------------------------------------------
-# LAMMPS data files
+# into LAMMPS (the data file format itself is tunica.formats)
 # --------------------------------------------------------------------------------------------
-def _open_text(path: str | os.PathLike, mode: str):
-    """Open a text file, through gzip if the name ends with .gz."""
-    if str(path).endswith(".gz"):
-        return gzip.open(path, mode + "t", compresslevel=6)
-    return open(path, mode)
-
-
-def _rows(fmt: str, columns: list[np.ndarray]) -> str:
-    """Format equal-length columns into text lines, one row per line."""
-    if not len(columns[0]):
-        return ""
-    table = np.empty((len(columns[0]), len(columns)), dtype=object)
-    for c, col in enumerate(columns):
-        table[:, c] = col.tolist()
-    return ((fmt + "\n") * len(table)) % tuple(table.ravel())
-
-
-def write_data(lattice: Lattice, path: str | os.PathLike, comment: str | None = None) -> None:
-    """Write a LAMMPS data file for ``atom_style bpm/sphere`` in ``units micro``.
-
-    Sections: header (counts, types, box), ``Atoms # bpm/sphere`` with columns
-    ``atom-ID molecule-ID atom-type diameter density x y z`` (molecule 1, density
-    ``DENSITY`` pg/um^3), ``Bonds`` (``bond-ID bond-type atom1 atom2``) and ``Reference``
-    (``atom-ID xref yref zref layer``, xref = the generated positions) for
-    ``read_data FILE fix Reference NULL Reference``. Floats are written with 17 significant
-    digits (exact round trip). The file is gzipped if `path` ends with ``.gz``.
-
-    Parameters
-    ----------
-    lattice : Lattice
-    path : str or path-like
-    comment : str, optional
-        First (comment) line of the file.
-    """
-    lat = lattice
-    n, m = lat.n_atoms, lat.n_bonds
-    ids = np.arange(1, n + 1)
-    if comment is None:
-        comment = (f"tunica {lat.geometry} lattice: {n} cells, {m} bonds, {lat.n_layers} layers"
-                   f" (atom_style bpm/sphere, units micro)")
-    g = "%.17g"
-    head = [" ".join(comment.split()), "", f"{n} atoms", f"{m} bonds",
-            f"{int(lat.atom_type.max(initial=1))} atom types",
-            f"{int(lat.bond_type.max(initial=1))} bond types", ""]
-    head += [f"{g % lo} {g % hi} {a}lo {a}hi" for (lo, hi), a in zip(lat.box, "xyz")]
-    x, y, z = lat.positions.T
-    parts = ["\n".join(head), "\n\nAtoms # bpm/sphere\n\n",
-             _rows(f"%d 1 %d {g} {g} {g} {g} {g}",
-                   [ids, lat.atom_type, 2.0 * lat.radius, np.full(n, DENSITY), x, y, z])]
-    if m:
-        parts += ["\nBonds\n\n", _rows("%d %d %d %d", [np.arange(1, m + 1), lat.bond_type,
-                                                       lat.bonds[:, 0] + 1, lat.bonds[:, 1] + 1])]
-    parts += ["\nReference\n\n", _rows(f"%d {g} {g} {g} %d", [ids, x, y, z, lat.layer])]
-    with _open_text(path, "w") as f:
-        f.write("".join(parts))
-
-
-def setup_commands(boundary: str | None = None) -> list[str]:
-    """LAMMPS commands needed before ``read_data`` of a tunica data file.
-
-    Parameters
-    ----------
-    boundary : str, optional
-        If given (e.g. ``"f f f"`` or ``"s s s"``), a ``boundary`` command is included.
-
-    Returns
-    -------
-    list of str
-        ``units micro``, ``atom_style bpm/sphere``, [``boundary ...``,] and
-        ``fix Reference all property/atom d2_xref 3 i_layer ghost yes``.
-    """
-    cmds = ["units micro", "atom_style bpm/sphere"]
-    if boundary is not None:
-        cmds.append(f"boundary {boundary}")
-    cmds.append(f"fix {REFERENCE_FIX} all property/atom d2_xref 3 i_layer ghost yes")
-    return cmds
-
-
 def create_in_lammps(lmp: Any, lattice: Lattice, boundary: str | None = None) -> None:
     """Create the lattice's cells, bonds and reference data in a running LAMMPS instance.
 
-    If no simulation box exists yet, the commands of :func:`setup_commands` that are not
-    already in effect are issued first and the box of the lattice is created by
-    ``read_data``. If a box exists, the cells are appended (``read_data ... add append``): the
-    box is not changed, so the cells must lie inside it, and fix Reference must already
-    exist. The data go through a temporary file that is always removed.
+    If no simulation box exists yet, the deck layer ``system/cells.in`` sets up the cell system
+    (units micro, atom_style bpm/sphere, newton on, special_bonds lj/coul 1 1 1, fix
+    Reference), the `boundary` is set if given, and ``read_data`` creates the box of the
+    lattice. If a box exists, the cells are appended (``read_data ... add append``): the box is
+    not changed, so the cells must lie inside it, and fix Reference must already exist. The
+    data go through a temporary file that is always removed.
 
     Parameters
     ----------
@@ -662,32 +583,22 @@ def create_in_lammps(lmp: Any, lattice: Lattice, boundary: str | None = None) ->
         Boundary command arguments to issue before the box is created (default: LAMMPS'
         current setting).
     """
+    from . import formats, inputs_dir
+
     if not lmp.extract_setting("box_exist"):
-        for cmd in setup_commands(boundary):
-            if _needed(lmp, cmd):
-                lmp.command(cmd)
+        lmp.file(str(inputs_dir() / "system" / "cells.in"))
+        if boundary is not None:
+            lmp.command(f"boundary {boundary}")
         extra = ""
     elif not lmp.has_id("fix", REFERENCE_FIX):
         raise RuntimeError(f"the simulation box exists but fix {REFERENCE_FIX} does not; define "
-                           f"it before the box (see tunica.lattice.setup_commands())")
+                           f"it before the box (see inputs/system/cells.in)")
     else:
         extra = " add append"
     with tempfile.TemporaryDirectory(prefix="tunica_lattice_") as tmp:
         path = os.path.join(tmp, "lattice.data")
-        write_data(lattice, path)
+        formats.write_data(lattice, path)
         lmp.command(f'read_data "{path}"{extra} fix {REFERENCE_FIX} NULL Reference')
-
-
-def _needed(lmp: Any, cmd: str) -> bool:
-    """False if a setup command is already in effect in `lmp`."""
-    word, _, rest = cmd.partition(" ")
-    if word == "units":
-        return lmp.extract_global("units") != rest
-    if word == "atom_style":
-        return lmp.extract_global("atom_style") != rest
-    if word == "fix":
-        return not lmp.has_id("fix", REFERENCE_FIX)
-    return True
 
 
 def summary(lattice: Lattice) -> str:

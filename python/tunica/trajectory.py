@@ -2,197 +2,167 @@
 analysis of how a stretched sample deforms.
 
 The data files that ``tunica-lattice`` and ``write_data`` produce have a ``Reference`` section
-that MDAnalysis's LAMMPS parser does not know; :func:`universe` hands it a copy without that
-section, and :func:`read_cells` reads radii, reference positions and layers directly.
+that MDAnalysis's LAMMPS parser does not know; :func:`universe` hands it the file without that
+section (:mod:`tunica.formats` reads and writes the format).
 """
 
 from __future__ import annotations
 
 import os
 import tempfile
-from dataclasses import dataclass
 from pathlib import Path
+from typing import Sequence
 
 import numpy as np
 from MDAnalysis.analysis.base import AnalysisBase
 
-from .lattice import _open_text
+from . import formats, measure
 
 ATOM_STYLE = "id resid type diameter density x y z"  # bpm/sphere, for MDAnalysis
-AXES = {"x": 0, "y": 1, "z": 2}
 # paper names of the sample axes of a flat strip (doc/conventions.md)
 PAPER_NAMES = {0: "axial", 1: "circumferential", 2: "radial"}
 
 
-def _sections(path: str | os.PathLike) -> dict[str, list[str]]:
-    """Body lines of each section of a LAMMPS data file, keyed by the section title."""
-    sections: dict[str, list[str]] = {"header": []}
-    current = "header"
-    with _open_text(path, "r") as f:
-        for line in f:
-            text = line.split("#")[0].strip()
-            if not text:
-                continue
-            words = text.split()
-            if words[0][0].isalpha():
-                current = line.split("#")[0].strip()
-                sections[current] = []
-            else:
-                sections[current].append(text)
-    return sections
+def _check_dump_matches(data: formats.DataFile, dump: Path) -> None:
+    """Refuse a dump of another system: same atom IDs, and no bond stretched past what any cell
+    model allows (3 x the radii sum) in its first snapshot."""
+    frame = formats.read_dump(dump)[0]
+    if "id" not in frame:
+        raise ValueError(f"{dump}: the dump has no 'id' column, so its atoms cannot be matched "
+                         f"to the data file")
+    ids = frame["id"].astype(np.int64)
+    if len(ids) != len(data.ids) or not np.array_equal(ids, data.ids):
+        raise ValueError(f"{dump}: its {len(ids)} atoms are not the {len(data.ids)} atoms of the "
+                         f"data file (different atom IDs): a dump of another system?")
+    if len(data.bonds) and all(k in frame for k in "xyz"):
+        x = frame.positions
+        i, j = data.bonds.T
+        stretch = np.linalg.norm(x[i] - x[j], axis=1) / (data.radius[i] + data.radius[j])
+        worst = int(np.argmax(stretch))
+        if stretch[worst] > 3.0:
+            raise ValueError(
+                f"{dump}: bond {data.ids[i[worst]]}-{data.ids[j[worst]]} is "
+                f"{stretch[worst]:.3g} x the radii sum long in the first snapshot: the dump "
+                f"does not belong to this data file")
 
 
-@dataclass
-class Cells:
-    """Per-cell data of a tunica data file, ordered by atom ID."""
-
-    ids: np.ndarray        # atom IDs
-    radius: np.ndarray     # [um]
-    position: np.ndarray   # (N, 3) [um]
-    reference: np.ndarray  # (N, 3) reference positions [um]
-    layer: np.ndarray      # radial layer index
-    bonds: np.ndarray      # (M, 2) 0-based indices into the arrays above
-
-
-def read_cells(path: str | os.PathLike) -> Cells:
-    """Read cells, reference configuration and bonds from a tunica data file
-    (``atom_style bpm/sphere`` with a ``Reference`` section)."""
-    sec = _sections(path)
-    if "Atoms" not in sec:
-        raise ValueError(f"{path}: no Atoms section")
-    atoms = np.array([row.split()[:8] for row in sec["Atoms"]], dtype=float)
-    order = np.argsort(atoms[:, 0])
-    atoms = atoms[order]
-    ids = atoms[:, 0].astype(np.int64)
-    index = {int(t): k for k, t in enumerate(ids)}
-    ref_lines = sec.get("Reference")
-    if ref_lines is None:
-        raise ValueError(f"{path}: no Reference section (written by tunica-lattice and by "
-                         f"write_data with fix Reference)")
-    ref = np.array([row.split()[:5] for row in ref_lines], dtype=float)
-    ref = ref[np.argsort(ref[:, 0])]
-    if not np.array_equal(ref[:, 0].astype(np.int64), ids):
-        raise ValueError(f"{path}: Reference section does not list the same atoms as Atoms")
-    bonds = np.array([[index[int(r.split()[2])], index[int(r.split()[3])]]
-                      for r in sec.get("Bonds", [])], dtype=np.int64).reshape(-1, 2)
-    return Cells(ids=ids, radius=atoms[:, 3] / 2.0, position=atoms[:, 5:8],
-                 reference=ref[:, 1:4], layer=ref[:, 4].astype(np.int64), bonds=bonds)
-
-
-def universe(data: str | os.PathLike, trajectory=None, **kwargs):
+def universe(data: str | os.PathLike, trajectory: str | os.PathLike |
+             Sequence[str | os.PathLike] | None = None, **kwargs):
     """An MDAnalysis Universe of a tunica data file, with an optional LAMMPS dump trajectory
     (one file, or a list of files read one after another). The dump needs the columns
-    ``id type x y z`` (e.g. ``write_dump all custom FILE id type x y z``).
+    ``id type x y z`` (e.g. ``write_dump all custom FILE id type x y z``), for the same atoms.
 
     Extra keyword arguments go to ``MDAnalysis.Universe``.
+
+    Raises
+    ------
+    ValueError
+        For an empty list of dumps, or a dump whose atoms are not those of the data file.
+    FileNotFoundError, tunica.formats.FormatError
+        For a missing or malformed file (naming it).
     """
     import MDAnalysis as mda
 
+    data = Path(data)
+    cells = formats.read_data(data)
+    dumps: list[Path] | None = None
+    if trajectory is not None:
+        dumps = [Path(t) for t in trajectory] if isinstance(trajectory, (list, tuple)) \
+            else [Path(trajectory)]
+        if not dumps:
+            raise ValueError("trajectory is an empty list: give dump files, or None")
+        for dump in dumps:
+            if not dump.is_file():
+                raise FileNotFoundError(f"no dump file {dump}")
+            _check_dump_matches(cells, dump)
     kwargs.setdefault("to_guess", ())  # bpm/sphere data files carry densities, no masses
-    text = []
-    skip = False
-    with _open_text(data, "r") as f:
-        for line in f:
-            title = line.split("#")[0].strip()
-            if title and title[0].isalpha():
-                skip = title == "Reference"
-            if not skip:
-                text.append(line)
     with tempfile.TemporaryDirectory(prefix="tunica_mda_") as tmp:
         path = Path(tmp) / "topology.data"
-        path.write_text("".join(text))
-        if trajectory is None:
+        path.write_text(formats.data_without_sections(data))
+        if dumps is None:
             u = mda.Universe(str(path), format="DATA", atom_style=ATOM_STYLE, **kwargs)
+            u.transfer_to_memory()  # the topology file is temporary
         else:
-            traj = [str(t) for t in trajectory] if isinstance(trajectory, (list, tuple)) \
-                else str(trajectory)
             kwargs.setdefault("dt", 1.0)  # a frame per saved increment, not a time
-            u = mda.Universe(str(path), traj, topology_format="DATA", format="LAMMPSDUMP",
-                             atom_style=ATOM_STYLE, **kwargs)
-        u.atoms.positions  # noqa: B018  (read the topology's coordinates before cleanup)
+            u = mda.Universe(str(path), [str(d) for d in dumps], topology_format="DATA",
+                             format="LAMMPSDUMP", atom_style=ATOM_STYLE, **kwargs)
     return u
 
 
 class StretchAnalysis(AnalysisBase):
-    """Per-frame deformation of a stretched strip.
+    """Per-frame deformation of a uniaxially stretched strip, measured as the stretch decks do
+    (:func:`tunica.measure.uniaxial`; ``inputs/protocols/uniaxial/measure.in``): the grips
+    are taken from the first analysed frame (the relaxed sample), and every quantity is the
+    deck's column of the same name.
 
     Results (``.results``, one entry per frame):
 
-    - ``lambda_axial``, ``lambda_circumferential``, ``lambda_radial``: stretches of the
-      mid-length slab (extent of the cell centres + 2R) along x, y, z, relative to the first
-      analysed frame (along the pull: the slab is replaced by the whole sample);
+    - ``lam``: L / L0, L the distance between the grips' centroids along the pull;
+    - ``lambda_axial``, ``lambda_circumferential``, ``lambda_radial``: along the pull ``lam``;
+      laterally the mid-length slab's extent (+ 2R) relative to the first frame;
     - ``J``: their product;
-    - ``cross_section``: deformed cross-section of the mid-length slab [um^2];
+    - ``area``: the deformed cross-section of the mid-length slab [um^2];
     - ``bond_length_mean``, ``bond_length_max``: static bond lengths [um].
 
     Parameters
     ----------
     atomgroup : AtomGroup
         The cells (with bonds, e.g. ``universe(...).atoms``).
-    pull : {"x", "y", "z"}
-        Axis of the pull.
+    direction : {"circumferential", "axial"}
+        The pull: along y (circumferential) or x (axial).
     radius : float
         Cell radius R [um].
+    grip : float
+        Grip depth [um] (the deck's ``grip``, default 100).
     slab : float, optional
-        Thickness of the mid-length slab [um]; default 4R.
+        Thickness of the mid-length slab [um]; default 4R (the deck's default).
     """
 
-    def __init__(self, atomgroup, pull: str = "y", radius: float = 36.0,
-                 slab: float | None = None, **kwargs):
+    def __init__(self, atomgroup, direction: str = "circumferential", radius: float = 36.0,
+                 grip: float = 100.0, slab: float | None = None, **kwargs):
         super().__init__(atomgroup.universe.trajectory, **kwargs)
-        if pull not in AXES:
-            raise ValueError(f"pull = {pull!r} must be one of x, y, z")
-        if not radius > 0:
-            raise ValueError(f"radius = {radius} um must be positive")
+        if direction not in measure.PULL:
+            raise ValueError(f"direction = {direction!r} must be one of {tuple(measure.PULL)}")
+        for name, value in (("radius", radius), ("grip", grip)):
+            if not (isinstance(value, (int, float)) and value > 0 and np.isfinite(value)):
+                raise ValueError(f"{name} = {value!r} um must be a positive number")
         self.atoms = atomgroup
-        self.pull = AXES[pull]
-        self.radius = float(radius)
+        self.direction = direction
+        self.pull, self.lateral = measure.PULL[direction]
+        self.radius, self.grip = float(radius), float(grip)
         self.slab = 4.0 * self.radius if slab is None else float(slab)
+        if not (self.slab > 0):
+            raise ValueError(f"slab = {slab!r} um must be positive")
 
     def _prepare(self):
         n = self.n_frames
-        for name in ("lambda_axial", "lambda_circumferential", "lambda_radial", "J",
-                     "cross_section", "bond_length_mean", "bond_length_max"):
+        for name in ("lam", "lambda_axial", "lambda_circumferential", "lambda_radial", "J",
+                     "area", "bond_length_mean", "bond_length_max"):
             self.results[name] = np.full(n, np.nan)
-        self._extent = np.full((n, 3), np.nan)
+        self._m = []
+        self._grips = None
 
     def _single_frame(self):
         x = self.atoms.positions.astype(float)
-        p = self.pull
-        mid = 0.5 * (x[:, p].min() + x[:, p].max())
-        in_slab = np.abs(x[:, p] - mid) <= 0.5 * self.slab
-        extent = np.empty(3)
-        for k in range(3):
-            sel = x[:, k] if k == p else x[in_slab, k]
-            extent[k] = np.ptp(sel) + 2.0 * self.radius
-        self._extent[self._frame_index] = extent
-        lateral = [k for k in range(3) if k != p]
-        self.results.cross_section[self._frame_index] = extent[lateral[0]] * extent[lateral[1]]
+        if self._grips is None:
+            self._grips = measure.grips(x, self.pull, self.grip)
+        m = measure.uniaxial(x, self.pull, self.lateral, *self._grips, self.slab, self.radius)
+        self._m.append(m)
+        self.results.area[self._frame_index] = m.area
         if len(self.atoms.bonds):
             lengths = self.atoms.bonds.values()
             self.results.bond_length_mean[self._frame_index] = lengths.mean()
             self.results.bond_length_max[self._frame_index] = lengths.max()
 
     def _conclude(self):
-        lam = self._extent / self._extent[0]
-        self.results.lambda_axial = lam[:, 0]
-        self.results.lambda_circumferential = lam[:, 1]
-        self.results.lambda_radial = lam[:, 2]
-        self.results.J = lam.prod(axis=1)
-
-
-def read_dump(path: str | os.PathLike) -> dict[str, np.ndarray]:
-    """The last snapshot of a LAMMPS text dump (``dump custom`` / ``write_dump``) as columns
-    keyed by their names in the ``ITEM: ATOMS`` line, sorted by atom ID when ``id`` is one."""
-    with _open_text(path, "r") as f:
-        lines = f.read().splitlines()
-    starts = [k for k, line in enumerate(lines) if line.startswith("ITEM: ATOMS")]
-    if not starts:
-        raise ValueError(f"{path}: no 'ITEM: ATOMS' section (not a LAMMPS text dump)")
-    k = starts[-1]
-    names = lines[k].split()[2:]
-    n = int(lines[lines.index("ITEM: NUMBER OF ATOMS", max(0, k - 10)) + 1])
-    table = np.loadtxt(lines[k + 1:k + 1 + n], ndmin=2)
-    if "id" in names:
-        table = table[np.argsort(table[:, names.index("id")])]
-    return {name: table[:, i] for i, name in enumerate(names)}
+        m0 = self._m[0]
+        lam = np.array([m.length for m in self._m]) / m0.length
+        lat = np.array([m.extent_lateral for m in self._m]) / m0.extent_lateral
+        rad = np.array([m.extent_radial for m in self._m]) / m0.extent_radial
+        self.results.lam = lam
+        if self.direction == "circumferential":
+            self.results.lambda_circumferential, self.results.lambda_axial = lam, lat
+        else:
+            self.results.lambda_axial, self.results.lambda_circumferential = lam, lat
+        self.results.lambda_radial = rad
+        self.results.J = lam * lat * rad

@@ -19,8 +19,8 @@ from pathlib import Path
 
 import numpy as np
 
-from . import experiment
-from .stretch import StretchResult, load_result
+from ... import experiment, formats
+from .result import StretchResult, load
 
 CHECK_STRETCHES = (1.1, 1.2, 1.3)
 
@@ -46,7 +46,7 @@ class CurveSummary:
         out = [f"{self.label}: status {self.status}, every increment converged: {self.converged}",
                "  sigma [kPa] at lambda " + ", ".join(f"{k}: {fmt(v)}"
                                                    for k, v in self.sigma_at.items()),
-               f"  last stretch {self.lambda_max:.4f}, locking stretch (z_max = 0.95) "
+               f"  last stretch {self.lambda_max:.4f}, locking stretch (z_max = zcont) "
                f"{fmt(self.lambda_lock)}, J in [{self.J_range[0]:.3f}, {self.J_range[1]:.3f}]"]
         if self.error_at:
             out.append("  relative error vs reference at lambda " + ", ".join(
@@ -81,14 +81,6 @@ def summarize(result: StretchResult, reference: experiment.Curve | None = None,
         converged=bool(np.all(result.converged == 1)), status=result.status)
 
 
-def model_name(result: StretchResult) -> str:
-    """The model include file of a run (from the .dat header), without directory."""
-    for line in result.header:
-        if " model " in line:
-            return Path(line.rsplit(" model ", 1)[1].strip()).stem
-    return "?"
-
-
 def curve_of(result: StretchResult) -> experiment.Curve:
     """The model curve (sigma against lambda) of a stretch run."""
     return experiment.Curve(result.lam, result.sigma, f"model, {result.direction}")
@@ -97,7 +89,7 @@ def curve_of(result: StretchResult) -> experiment.Curve:
 def stress_stretch_figure_of(curves: list[experiment.Curve], reference: experiment.Curve | None,
                              path: str | Path, title: str = "") -> Path:
     """Write a stress-stretch figure of model curves, the reference and the Demiray fit."""
-    from .plotting import plot_stress_stretch
+    from ...plotting import plot_stress_stretch
 
     refs = [reference] if reference is not None else []
     if reference is None or "Demiray" not in reference.label:
@@ -112,7 +104,7 @@ def stress_stretch_figure_of(curves: list[experiment.Curve], reference: experime
 def stress_stretch_figure(results: list[StretchResult], reference: experiment.Curve | None,
                           path: str | Path) -> Path:
     """Write the stress-stretch figure of stretch runs to `path`."""
-    models = sorted({model_name(r) for r in results})
+    models = sorted({r.model for r in results})
     return stress_stretch_figure_of([curve_of(r) for r in results], reference, path,
                                     "uniaxial stretch, model " + ", ".join(models))
 
@@ -126,17 +118,15 @@ def sample_figure(dump: str | Path, direction: str, path: str | Path) -> Path:
     the negative of the per-atom pressure times volume), from a dump with the columns
     ``id radius x y z c_stress[1] c_stress[2] c_stress[3]`` (compute stress/atom of the pair
     and bond forces: the projection of the cell-cell forces on the pull direction)."""
-    from .plotting import plot_sample
-    from .trajectory import read_dump
+    from ...plotting import plot_sample
 
-    cols = read_dump(dump)
+    frame = formats.read_dump(dump)[-1]
     key = PULL_COLUMN[direction]
-    if key not in cols:
+    if key not in frame:
         raise ValueError(f"{dump}: no column {key} (needs compute stress/atom as c_stress)")
-    volume = 4.0 / 3.0 * np.pi * cols["radius"] ** 3
-    stress = cols[key] / volume
-    positions = np.column_stack([cols["x"], cols["y"], cols["z"]])
-    ax = plot_sample(positions, stress, plane="xy", radius=float(cols["radius"].max()),
+    volume = 4.0 / 3.0 * np.pi * frame["radius"] ** 3
+    stress = frame[key] / volume
+    ax = plot_sample(frame.positions, stress, plane="xy", radius=float(frame["radius"].max()),
                      label="stress along the pull [kPa]")
     ax.set_title(f"{direction} stretch, last increment (tension > 0): x axial, y circumferential",
                  fontsize=8)
@@ -150,14 +140,14 @@ def main(argv: list[str] | None = None) -> int:
         "\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("prefix", nargs="+", help="output prefix of a stretch deck run")
     parser.add_argument("--experiment", default=None,
-                        help="CSV of stretch, Cauchy stress [kPa] (default: the shared "
-                             "Holzapfel 2005 table if present, else the Demiray fit)")
+                        help="CSV of stretch, Cauchy stress [kPa] (default: the Holzapfel 2005 "
+                             "table shipped with the package)")
     parser.add_argument("--png", default=None, help="figure path (default <first prefix>.png)")
     args = parser.parse_args(argv)
     try:
-        results = [load_result(p) for p in args.prefix]
+        results = [load(p) for p in args.prefix]
         reference = experiment.reference_curve(args.experiment)
-    except (OSError, ValueError) as exc:
+    except (OSError, ValueError) as exc:  # FormatError is a ValueError
         print(f"ERROR: {exc}", file=sys.stderr)
         return 2
     for prefix, result in zip(args.prefix, results):

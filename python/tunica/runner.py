@@ -1,0 +1,320 @@
+"""Run a deck of this project: in this process through the ``lammps`` module, or as an
+``lmp`` (``mpiexec -n N lmp``) subprocess. Both give the same results; every scene, test and
+benchmark runs its decks through :func:`run_deck`.
+
+    run = run_deck(inputs_dir() / "stretch_circ.in", {"length": 600, "ftol": 0.5})
+    run.output        # the output prefix the deck announced ("@output PREFIX")
+
+A LAMMPS ERROR becomes a :class:`LammpsError` carrying the ERROR line and the log file. Deck
+variables are defined before the deck runs (``variable NAME index VALUE``), so they take the
+place of the deck's defaults exactly as ``-var NAME VALUE`` does on the command line; the
+caller checks them against the deck's declarations first (:mod:`tunica.decks`).
+
+The subprocess runs the LAMMPS binary of the wheel directly (not its Python launcher), with
+the environment the launcher would give it, so that a signal sent to it reaches LAMMPS.
+"""
+
+from __future__ import annotations
+
+import collections
+import os
+import shutil
+import subprocess
+import tempfile
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Mapping
+
+from . import _plugin
+
+OUTPUT_MARKER = "@output "
+
+
+class LammpsError(RuntimeError):
+    """A deck stopped with a LAMMPS ERROR.
+
+    Attributes
+    ----------
+    error : str
+        The ERROR line (without the source location).
+    log : Path or None
+        The deck's log file, when it has announced one.
+    deck : Path
+        The deck that was run.
+    """
+
+    def __init__(self, text: str, deck: Path, log: Path | None = None):
+        self.error = error_line(text) or (text.strip().splitlines() or ["ERROR"])[-1]
+        self.deck, self.log = deck, log
+        super().__init__(self.error)
+
+    def __str__(self) -> str:
+        where = f"; log {self.log}" if self.log else ""
+        return f"{self.error} [{self.deck.name}{where}]"
+
+
+def error_line(text: str) -> str:
+    """The first LAMMPS ERROR line of `text`, without the source location; '' if none."""
+    for line in text.splitlines():
+        if line.startswith("ERROR"):
+            msg = line.split(":", 1)[1].strip() if ":" in line else line
+            if msg.endswith(")") and " (src/" in msg:
+                msg = msg[: msg.rindex(" (src/")]
+            return "ERROR: " + msg
+    return ""
+
+
+@dataclass
+class DeckRun:
+    """What :func:`run_deck` did.
+
+    Attributes
+    ----------
+    deck : Path
+    variables : dict
+        The deck variables that were set.
+    output : Path or None
+        The output prefix the deck announced with a line ``@output PREFIX`` (relative to the
+        working directory of the run, as the deck sees it).
+    log : Path or None
+        ``<output>.log``, when it exists.
+    wall : float
+        Wall time [s].
+    nprocs : int
+    lines : list of str
+        The last lines LAMMPS printed.
+    """
+
+    deck: Path
+    variables: dict[str, str]
+    output: Path | None = None
+    log: Path | None = None
+    wall: float = 0.0
+    nprocs: int = 1
+    lines: list[str] = field(default_factory=list)
+
+
+def lmp_binary() -> Path:
+    """The LAMMPS executable of the lammps wheel (the ``lmp`` on PATH is a Python launcher
+    that starts it as a child process)."""
+    import importlib.util
+
+    spec = importlib.util.find_spec("lammps")
+    if spec is None or spec.origin is None:
+        raise FileNotFoundError("the lammps package is not installed (pip install 'lammps[mpi]')")
+    binary = Path(spec.origin).parent / "lmp"
+    if not binary.is_file():
+        raise FileNotFoundError(f"no LAMMPS executable at {binary}")
+    return binary
+
+
+def lmp_environment() -> dict[str, str]:
+    """The environment for :func:`lmp_binary`: MPICH's library on the loader path and this
+    plugin on LAMMPS_PLUGIN_PATH (what the wheel's launcher does)."""
+    env = dict(os.environ)
+    libdir = _plugin.mpi_libdir()
+    if libdir:
+        env["LD_LIBRARY_PATH"] = ":".join(p for p in [env.get("LD_LIBRARY_PATH", ""), libdir] if p)
+    paths = [p for p in env.get("LAMMPS_PLUGIN_PATH", "").split(":") if p]
+    if _plugin.plugin_dir() not in paths:
+        env["LAMMPS_PLUGIN_PATH"] = ":".join([_plugin.plugin_dir()] + paths)
+    return env
+
+
+def lmp_command(nprocs: int = 1) -> list[str]:
+    """The command line that starts LAMMPS on `nprocs` MPI ranks."""
+    if nprocs < 1:
+        raise ValueError(f"nprocs = {nprocs} must be at least 1")
+    binary = str(lmp_binary())
+    if nprocs == 1:
+        return [binary]
+    mpiexec = shutil.which("mpiexec")
+    if mpiexec is None:
+        raise FileNotFoundError("mpiexec is not on PATH (it comes with the mpich wheel)")
+    return [mpiexec, "-n", str(nprocs), binary]
+
+
+def variable_command(name: str, value: str) -> str:
+    """``variable NAME index VALUE``, quoted so that any text survives."""
+    quote = '"""' if '"' in value else '"'
+    return f"variable {name} index {quote}{value}{quote}"
+
+
+def run_deck(deck: str | os.PathLike, variables: Mapping[str, Any] | None = None, *,
+             nprocs: int = 1, in_process: bool | None = None, cwd: str | os.PathLike | None = None,
+             on_line: Callable[[str], None] | None = None, lmp: Any = None,
+             timeout: float | None = None) -> DeckRun:
+    """Run `deck` with `variables` and return what it did.
+
+    Parameters
+    ----------
+    deck : path
+        The deck file.
+    variables : mapping, optional
+        Deck variables {name: value} (values are passed as their str()); ``inputs`` defaults
+        to the deck's own folder.
+    nprocs : int
+        MPI ranks; more than one needs the subprocess.
+    in_process : bool, optional
+        Run through the lammps module in this process (default when nprocs is 1) or as a
+        subprocess.
+    cwd : path, optional
+        Working directory of a subprocess run (an in-process run uses the current one).
+    on_line : callable, optional
+        Called with every line LAMMPS prints, as it prints it.
+    lmp : lammps.lammps, optional
+        A fresh LAMMPS instance (no box yet) with the plugin loaded, for an in-process run;
+        default a new one (``tunica.lammps()``), closed at the end.
+    timeout : float, optional
+        Seconds after which a subprocess is stopped (LammpsError).
+
+    Raises
+    ------
+    LammpsError
+        When LAMMPS stops with an ERROR (or the subprocess fails).
+    """
+    deck = Path(deck).resolve()
+    if not deck.is_file():
+        raise FileNotFoundError(f"no deck {deck}")
+    values = {str(k): str(v) for k, v in (variables or {}).items()}
+    values.setdefault("inputs", str(deck.parent))
+    if in_process is None:
+        in_process = nprocs == 1
+    if in_process and nprocs != 1:
+        raise ValueError("an in-process run has one MPI rank; use in_process=False for nprocs > 1")
+    result = DeckRun(deck=deck, variables=values, nprocs=nprocs)
+    tail: collections.deque[str] = collections.deque(maxlen=200)
+
+    def seen(line: str) -> None:
+        tail.append(line)
+        if line.startswith(OUTPUT_MARKER):
+            result.output = Path(line[len(OUTPUT_MARKER):].strip())
+        if on_line is not None:
+            on_line(line)
+
+    t0 = time.perf_counter()
+    try:
+        if in_process:
+            _run_in_process(deck, values, lmp, seen)
+        else:
+            _run_subprocess(deck, values, nprocs, cwd, seen, timeout)
+    except LammpsError as err:
+        err.log = _log_of(result.output, cwd)
+        raise
+    finally:
+        result.wall = time.perf_counter() - t0
+        result.lines = list(tail)
+    result.log = _log_of(result.output, cwd)
+    return result
+
+
+def _log_of(output: Path | None, cwd: str | os.PathLike | None) -> Path | None:
+    if output is None:
+        return None
+    log = output.with_name(output.name + ".log")
+    if cwd is not None and not log.is_absolute():
+        log = Path(cwd) / log
+    return log if log.is_file() else None
+
+
+class _FileTail(threading.Thread):
+    """Background thread: hand each new line of a growing text file to `callback`."""
+
+    def __init__(self, path: Path, callback: Callable[[str], None]):
+        super().__init__(daemon=True)
+        self.path, self.callback = path, callback
+        self.stop = threading.Event()
+        self.pos, self.partial = 0, ""
+
+    def poll(self) -> None:
+        try:
+            with open(self.path, errors="replace") as f:
+                f.seek(self.pos)
+                text = f.read()
+                self.pos = f.tell()
+        except OSError:
+            return
+        lines = (self.partial + text).split("\n")
+        self.partial = lines.pop()
+        for line in lines:
+            self.callback(line)
+
+    def run(self) -> None:
+        while not self.stop.wait(0.2):
+            self.poll()
+
+    def finish(self) -> None:
+        self.stop.set()
+        self.join()
+        self.poll()
+        if self.partial:
+            self.callback(self.partial)
+            self.partial = ""
+
+
+def _run_in_process(deck: Path, values: dict[str, str], lmp: Any,
+                    seen: Callable[[str], None]) -> None:
+    with tempfile.TemporaryDirectory(prefix="tunica_run_") as tmp:
+        screen = Path(tmp) / "screen.txt"
+        own = lmp is None
+        if own:
+            import tunica
+
+            # -nonbuf: the screen file is read while LAMMPS writes it
+            lmp = tunica.lammps(cmdargs=["-nocite", "-log", "none", "-screen", str(screen),
+                                         "-nonbuf"])
+        tail = _FileTail(screen, seen)
+        tail.start()
+        try:
+            for name, value in values.items():
+                lmp.command(variable_command(name, value))
+            lmp.file(str(deck))
+        except Exception as exc:  # the lammps module raises a plain Exception on an ERROR
+            raise LammpsError(str(exc), deck) from None
+        finally:
+            tail.finish()
+            if own:
+                lmp.close()
+            else:
+                lmp.flush_buffers()
+
+
+def _run_subprocess(deck: Path, values: dict[str, str], nprocs: int,
+                    cwd: str | os.PathLike | None, seen: Callable[[str], None],
+                    timeout: float | None) -> None:
+    with tempfile.TemporaryDirectory(prefix="tunica_run_") as tmp:
+        # the variables as commands in a small deck that includes the real one: -var cannot
+        # pass values that start with '-'
+        wrapper = Path(tmp) / "run.in"
+        wrapper.write_text("".join(variable_command(k, v) + "\n" for k, v in values.items())
+                           + f'include "{deck}"\n')
+        cmd = lmp_command(nprocs) + ["-in", str(wrapper), "-nocite", "-log", "none", "-nonbuf"]
+        proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                cwd=cwd, env=lmp_environment(), errors="replace")
+        lines: list[str] = []
+        deadline = None if timeout is None else time.monotonic() + timeout
+        try:
+            assert proc.stdout is not None
+            for line in proc.stdout:
+                line = line.rstrip("\n")
+                lines.append(line)
+                del lines[:-400]
+                seen(line)
+                if deadline is not None and time.monotonic() > deadline:
+                    proc.terminate()
+                    raise LammpsError(f"ERROR: timeout after {timeout} s", deck)
+            rc = proc.wait()
+        except BaseException:
+            if proc.poll() is None:
+                proc.terminate()
+                try:
+                    proc.wait(timeout=30)
+                except subprocess.TimeoutExpired:
+                    proc.kill()
+            raise
+        if rc != 0:
+            text = "\n".join(lines)
+            raise LammpsError(error_line(text) or f"ERROR: LAMMPS exited with status {rc}: "
+                              + " | ".join(lines[-5:]), deck)
