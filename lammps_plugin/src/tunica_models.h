@@ -75,19 +75,25 @@ using TunicaLaws::ForceEnergy;
      starts_in_contact(g)   history models: contact state of a pair at the first evaluation
      in_contact(g, q, was)  the contact rule: does the pair interact now
      force<ENERGY>(g, q, s) force (> 0 repulsive) and energy of a pair in contact
+   A model that acts while the cells overlap and keeps no state takes the last five from
+   OverlapContact.
 ------------------------------------------------------------------------------------------- */
 
-// Linear elastic Hertz contact (MODEL.md section 2), E in pressure units.
-struct Hertz {
-  static constexpr const char *name = "hertz";
-  static constexpr const char *info = "linear elastic Hertz contact, F = (4/3) E Rt^1/2 d^3/2";
-  static constexpr int nparam = 1;
-  static constexpr const char *params[] = {"E"};
+// What a contact model that acts while the cells overlap (d > 0) and keeps no state shares.
+struct OverlapContact {
   static constexpr bool cut_keyword = false;
   static constexpr bool history = false;
   static double range(const Coeff &, double ri, double rj) { return ri + rj; }
   static bool starts_in_contact(const PairGeometry &) { return false; }
   static bool in_contact(const PairGeometry &g, const Params &, bool) { return g.d > 0.0; }
+};
+
+// Linear elastic Hertz contact (MODEL.md section 2), E in pressure units.
+struct Hertz : OverlapContact {
+  static constexpr const char *name = "hertz";
+  static constexpr const char *info = "linear elastic Hertz contact, F = (4/3) E Rt^1/2 d^3/2";
+  static constexpr int nparam = 1;
+  static constexpr const char *params[] = {"E"};
   template <bool ENERGY>
   static ForceEnergy force(const PairGeometry &g, const Params &q, const Settings &)
   {
@@ -96,16 +102,11 @@ struct Hertz {
 };
 
 // Neo-Hookean Hertz contact, exact (paper eq. 2.1), with its closed-form energy.
-struct NeoHookean {
+struct NeoHookean : OverlapContact {
   static constexpr const char *name = "neohookean";
   static constexpr const char *info = "neo-Hookean Hertz contact, exact (paper eq. 2.1)";
   static constexpr int nparam = 1;
   static constexpr const char *params[] = {"C"};
-  static constexpr bool cut_keyword = false;
-  static constexpr bool history = false;
-  static double range(const Coeff &, double ri, double rj) { return ri + rj; }
-  static bool starts_in_contact(const PairGeometry &) { return false; }
-  static bool in_contact(const PairGeometry &g, const Params &, bool) { return g.d > 0.0; }
   template <bool ENERGY>
   static ForceEnergy force(const PairGeometry &g, const Params &q, const Settings &s)
   {
@@ -114,16 +115,11 @@ struct NeoHookean {
 };
 
 // Neo-Hookean Hertz contact, Taylor form (paper eq. 2.3).
-struct NeoHookeanTaylor {
+struct NeoHookeanTaylor : OverlapContact {
   static constexpr const char *name = "neohookean/taylor";
   static constexpr const char *info = "neo-Hookean Hertz contact, Taylor form (paper eq. 2.3)";
   static constexpr int nparam = 1;
   static constexpr const char *params[] = {"C"};
-  static constexpr bool cut_keyword = false;
-  static constexpr bool history = false;
-  static double range(const Coeff &, double ri, double rj) { return ri + rj; }
-  static bool starts_in_contact(const PairGeometry &) { return false; }
-  static bool in_contact(const PairGeometry &g, const Params &, bool) { return g.d > 0.0; }
   template <bool ENERGY>
   static ForceEnergy force(const PairGeometry &g, const Params &q, const Settings &)
   {
@@ -185,16 +181,11 @@ struct JKR {
 // Hookean contact F = k d, U = k d^2 / 2: not one of the paper's models. It is the smallest
 // complete model, the worked example of "how to add a contact model" (README: this struct and
 // its line in Models are all it took) and a linear case for the tests.
-struct Hooke {
+struct Hooke : OverlapContact {
   static constexpr const char *name = "hooke";
   static constexpr const char *info = "linear spring contact F = k d (example and test model)";
   static constexpr int nparam = 1;
   static constexpr const char *params[] = {"k"};
-  static constexpr bool cut_keyword = false;
-  static constexpr bool history = false;
-  static double range(const Coeff &, double ri, double rj) { return ri + rj; }
-  static bool starts_in_contact(const PairGeometry &) { return false; }
-  static bool in_contact(const PairGeometry &g, const Params &, bool) { return g.d > 0.0; }
   template <bool ENERGY>
   static ForceEnergy force(const PairGeometry &g, const Params &q, const Settings &)
   {

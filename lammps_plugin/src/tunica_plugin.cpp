@@ -20,6 +20,7 @@
 #include <climits>
 #include <cstdio>
 #include <string>
+#include <type_traits>
 
 using namespace LAMMPS_NS;
 
@@ -103,41 +104,31 @@ static void define_inputs_variable(LAMMPS *lmp)
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
   auto register_plugin = (lammpsplugin_regfunc) regfunc;
-  lammpsplugin_t plugin;
-  // built against the headers of the running LAMMPS wheel: report its version
-  plugin.version = static_cast<LAMMPS *>(lmp)->version;
-  plugin.author = "tunica project";
-  plugin.handle = handle;
-
-  plugin.style = "pair";
-  plugin.name = "tunica";
-  plugin.info = pair_info();
-  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_tunica_creator;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.style = "bond";
-  plugin.name = "tunica/wlc";
-  plugin.info = "tunica media static wormlike-chain bonds, anisotropic";
-  plugin.creator.v1 = (lammpsplugin_factory1 *) &bond_tunica_wlc_creator;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.style = "fix";
-  plugin.name = "TUNICA/CONTACTS";
-  plugin.info = "internal: contact state of pair tunica jkr (one per pair style instance)";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_tunica_contacts_creator;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.style = "command";
-  plugin.name = "tunica";
-  plugin.info = "deck services: tunica param (declare and check a deck variable), tunica check";
-  plugin.creator.v1 = (lammpsplugin_factory1 *) &tunica_command_creator;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.style = "compute";
-  plugin.name = "tunica/wlc";
-  plugin.info = "statistics of bond tunica/wlc (bonds past zcont, largest z)";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_tunica_wlc_creator;
-  (*register_plugin)(&plugin, lmp);
-
+  auto add = [&](const char *style, const char *name, const char *info, auto creator) {
+    lammpsplugin_t plugin;
+    // built against the headers of the running LAMMPS wheel: report its version
+    plugin.version = static_cast<LAMMPS *>(lmp)->version;
+    plugin.author = "tunica project";
+    plugin.handle = handle;
+    plugin.style = style;
+    plugin.name = name;
+    plugin.info = info;
+    if constexpr (std::is_same_v<decltype(creator), lammpsplugin_factory2 *>)
+      plugin.creator.v2 = creator;
+    else
+      plugin.creator.v1 = creator;
+    (*register_plugin)(&plugin, lmp);
+  };
+  add("pair", "tunica", pair_info(), (lammpsplugin_factory1 *) &pair_tunica_creator);
+  add("bond", "tunica/wlc", "tunica media static wormlike-chain bonds, anisotropic",
+      (lammpsplugin_factory1 *) &bond_tunica_wlc_creator);
+  add("fix", "TUNICA/CONTACTS",
+      "internal: contact state of pair tunica jkr (one per pair style instance)",
+      (lammpsplugin_factory2 *) &fix_tunica_contacts_creator);
+  add("command", "tunica",
+      "deck services: tunica param (declare and check a deck variable), check, output",
+      (lammpsplugin_factory1 *) &tunica_command_creator);
+  add("compute", "tunica/wlc", "statistics of bond tunica/wlc (bonds past zcont, largest z)",
+      (lammpsplugin_factory2 *) &compute_tunica_wlc_creator);
   define_inputs_variable(static_cast<LAMMPS *>(lmp));
 }

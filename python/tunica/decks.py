@@ -150,6 +150,20 @@ def _strip_comment(line: str) -> str:
     return line
 
 
+def inputs_for(deck: str | os.PathLike) -> Path:
+    """The folder of the layers a deck file uses: the nearest of its folder and that folder's
+    parents up to two levels that holds ``system/cells.in`` (a scene deck, or an include file
+    of a layer), else :func:`tunica.inputs_dir` (as the plugin's ``tunica_inputs`` decides for
+    ``lmp -in``)."""
+    folder = Path(deck).resolve().parent
+    for candidate in (folder, folder.parent, folder.parent.parent):
+        if (candidate / "system" / "cells.in").is_file():
+            return candidate
+    from . import inputs_dir
+
+    return inputs_dir()
+
+
 def model_file(model: str, inputs: Path) -> Path:
     """The model file the decks use for ``-var model MODEL`` (models/select.in's rule): the
     path itself if it is a file, else ``inputs/models/MODEL.in``."""
@@ -166,16 +180,13 @@ def deck_params(deck: str | os.PathLike, inputs: str | os.PathLike | None = None
     deck : path
         A scene deck (e.g. ``inputs/stretch_circ.in``) or any include file.
     inputs : path, optional
-        The folder that ``${inputs}`` stands for; default the deck's own folder, or its parent
-        for an include file in a layer folder.
+        The folder that ``${inputs}`` stands for; default :func:`inputs_for`.
     model : str, optional
         The model (name or file) whose coefficients to add; default that of the deck's own
         ``model`` declaration.
     """
     deck = Path(deck).resolve()
-    if inputs is None:
-        inputs = deck.parent if (deck.parent / "system").is_dir() else deck.parent.parent
-    inputs = Path(inputs).resolve()
+    inputs = Path(inputs if inputs is not None else inputs_for(deck)).resolve()
     params: dict[str, Param] = {}
     preset: dict[str, str] = {}  # index variables defined before their declaration
     seen: set[Path] = set()

@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Mapping
 
-from . import _plugin
+from . import _plugin, decks
 
 OUTPUT_MARKER = "@output "
 
@@ -153,8 +153,8 @@ def run_deck(deck: str | os.PathLike, variables: Mapping[str, Any] | None = None
     deck : path
         The deck file.
     variables : mapping, optional
-        Deck variables {name: value} (values are passed as their str()); ``inputs`` defaults
-        to the deck's own folder.
+        Deck variables {name: value} (values are passed as their str()); ``inputs`` (the
+        folder of the layers) defaults to :func:`tunica.decks.inputs_for`.
     nprocs : int
         MPI ranks; more than one needs the subprocess.
     in_process : bool, optional
@@ -179,7 +179,7 @@ def run_deck(deck: str | os.PathLike, variables: Mapping[str, Any] | None = None
     if not deck.is_file():
         raise FileNotFoundError(f"no deck {deck}")
     values = {str(k): str(v) for k, v in (variables or {}).items()}
-    values.setdefault("inputs", str(deck.parent))
+    values.setdefault("inputs", str(decks.inputs_for(deck)))
     if in_process is None:
         in_process = nprocs == 1
     if in_process and nprocs != 1:
