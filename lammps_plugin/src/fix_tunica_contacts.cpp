@@ -3,6 +3,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "update.h"
 
 #include <algorithm>
 #include <cstring>
@@ -10,7 +11,8 @@
 using namespace LAMMPS_NS;
 
 FixTunicaContacts::FixTunicaContacts(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), initialized(0), maxlocal(0)
+    Fix(lmp, narg, arg), initialized(0), nbroken(0.0), pending_broken(0.0), maxlocal(0),
+    pending_valid(0), pending_step(-1), pending_nlocal(0)
 {
   restart_global = 1;
   restart_peratom = 1;
@@ -30,7 +32,46 @@ FixTunicaContacts::~FixTunicaContacts()
   atom->delete_callback(id, Atom::RESTART);
 }
 
-int FixTunicaContacts::setmask() { return 0; }
+int FixTunicaContacts::setmask()
+{
+  return FixConst::PRE_EXCHANGE | FixConst::MIN_PRE_EXCHANGE | FixConst::POST_RUN;
+}
+
+// before atoms move between ranks: the pending state is committed if its step is over, else
+// (a trial point of the same minimizer step) dropped: the next evaluation collects it anew
+void FixTunicaContacts::pre_exchange()
+{
+  commit_if_step_over();
+  pending_valid = 0;
+}
+
+void FixTunicaContacts::min_pre_exchange() { pre_exchange(); }
+
+// a run or minimize ends on an accepted configuration (the last evaluation of a minimizer is
+// at the configuration it returns)
+void FixTunicaContacts::post_run()
+{
+  if (pending_valid) commit();
+}
+
+void FixTunicaContacts::commit_if_step_over()
+{
+  if (pending_valid && update->ntimestep != pending_step) commit();
+}
+
+void FixTunicaContacts::commit()
+{
+  maxlocal = 0;
+  for (int i = 0; i < pending_nlocal; i++) {
+    partner[i].swap(pending[i]);
+    maxlocal = std::max(maxlocal, (int) partner[i].size());
+  }
+  maxexchange = maxlocal + 1;
+  nbroken += pending_broken;
+  pending_broken = 0.0;
+  pending_valid = 0;
+  initialized = 1;
+}
 
 void FixTunicaContacts::grow_arrays(int nmax)
 {
@@ -109,19 +150,17 @@ void FixTunicaContacts::restart(char *buf) { memcpy(&initialized, buf, sizeof(in
 
 void FixTunicaContacts::begin_update(int nlocal)
 {
+  commit_if_step_over();
   if ((int) pending.size() < nlocal) pending.resize(nlocal);
   for (int i = 0; i < nlocal; i++) pending[i].clear();
+  pending_nlocal = nlocal;
 }
 
-void FixTunicaContacts::end_update(int nlocal)
+void FixTunicaContacts::end_update(double separated)
 {
-  maxlocal = 0;
-  for (int i = 0; i < nlocal; i++) {
-    partner[i].swap(pending[i]);
-    maxlocal = std::max(maxlocal, (int) partner[i].size());
-  }
-  maxexchange = maxlocal + 1;
-  initialized = 1;
+  pending_broken = separated;
+  pending_valid = 1;
+  pending_step = update->ntimestep;
 }
 
 double FixTunicaContacts::memory_usage()

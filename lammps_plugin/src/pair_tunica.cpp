@@ -32,7 +32,6 @@ PairTunica::PairTunica(LAMMPS *lmp) : Pair(lmp)
   contacts = nullptr;
   // one contact state per instance, so that two tunica sub-styles of pair hybrid keep theirs
   contact_id = "TUNICA_CONTACTS_" + std::to_string(instance_me);
-  nbroken = 0.0;
   // thermo access via compute pair: [1] pairs in contact, [2] pairs on a guard or
   // continuation branch (neo-Hookean pole guard, wlc past zcont, pow near x = 0),
   // [3] contacts of a history model (JKR) that separated since the style was defined
@@ -157,8 +156,8 @@ template <class MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
   const int newton_pair = HISTORY ? 0 : force->newton_pair;
   const tagint *const tag = atom->tag;
   FixTunicaContacts *const state = contacts;
-  const bool first = HISTORY && !state->initialized;
   if (HISTORY) state->begin_update(nlocal);
+  const bool first = HISTORY && !state->initialized;
   double nbroken_now = 0.0;
 
   const int inum = list->inum;
@@ -226,11 +225,11 @@ template <class MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
     f[i][1] += fytmp;
     f[i][2] += fztmp;
   }
-  if (HISTORY) state->end_update(nlocal);
-  nbroken += nbroken_now;
+  if (HISTORY) state->end_update(nbroken_now);
   pvector[0] = ncontact_local + 0.5 * ncontact_ghost;
   pvector[1] = nbeyond_local + 0.5 * nbeyond_ghost;
-  pvector[2] = nbroken;
+  // separations if this configuration is accepted (committed ones + this evaluation's)
+  pvector[2] = HISTORY ? state->nbroken + nbroken_now : 0.0;
 }
 
 /* ----------------------------------------------------------------------

@@ -43,7 +43,6 @@ class PairTunica : public Pair {
   int any_aniso;
   class FixTunicaContacts *contacts;    // contact state of a history model, else nullptr
   std::string contact_id;    // its fix ID: TUNICA_CONTACTS_<instance>, or the one in a restart
-  double nbroken;                       // contacts separated on this rank, cumulative
 
   const Tunica::ModelInfo &info() const { return Tunica::registry()[model]; }
   int nparam() const;    // coefficients per direction: model + attraction

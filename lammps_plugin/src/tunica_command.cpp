@@ -2,6 +2,10 @@
 
 #include "comm.h"
 #include "error.h"
+#include "fix_tunica_run.h"
+#include "domain.h"
+#include "modify.h"
+#include "update.h"
 #include "input.h"
 #include "memory.h"
 #include "platform.h"
@@ -13,6 +17,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <algorithm>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <limits>
 #include <vector>
 
@@ -78,6 +85,20 @@ std::vector<std::string> choices(const std::string &spec)
   return words;
 }
 
+// the variables declared with tunica param, per LAMMPS instance, in order (tunica save)
+std::map<LAMMPS_NS::LAMMPS *, std::vector<std::string>> declared;
+
+// write a text file through a temporary name and a rename (rank 0 only)
+bool write_atomic(const std::string &path, const std::string &text)
+{
+  const std::string tmp = path + ".part";
+  FILE *fp = fopen(tmp.c_str(), "w");
+  if (!fp) return false;
+  const bool ok = fputs(text.c_str(), fp) >= 0;
+  if (fclose(fp) != 0 || !ok) return false;
+  return rename(tmp.c_str(), path.c_str()) == 0;
+}
+
 std::string quoted(const std::string &value)
 {
   if (value.find('"') == std::string::npos) return "\"" + value + "\"";
@@ -88,7 +109,9 @@ std::string quoted(const std::string &value)
 
 void TunicaCommand::command(int narg, char **arg)
 {
-  if (narg < 1) error->all(FLERR, "tunica: expected a sub-command (param, check or output)");
+  if (narg < 1)
+    error->all(FLERR, "tunica: expected a sub-command (param, check, output, watch, "
+                      "interrupted, save or resume_table)");
   const std::string sub = arg[0];
   if (sub == "param")
     param(narg - 1, arg + 1);
@@ -96,8 +119,17 @@ void TunicaCommand::command(int narg, char **arg)
     check(narg - 1, arg + 1);
   else if (sub == "output")
     output(narg - 1, arg + 1);
+  else if (sub == "interrupted")
+    interrupted(narg - 1, arg + 1);
+  else if (sub == "watch")
+    watch(narg - 1, arg + 1);
+  else if (sub == "save")
+    save(narg - 1, arg + 1);
+  else if (sub == "resume_table")
+    resume_table(narg - 1, arg + 1);
   else
-    error->all(FLERR, "tunica: unknown sub-command '{}' (expected param, check or output)", sub);
+    error->all(FLERR, "tunica: unknown sub-command '{}' (expected param, check, output, "
+                      "watch, interrupted, save or resume_table)", sub);
 }
 
 /* tunica param NAME DEFAULT KIND [SPEC] ["DOC"] */
@@ -123,6 +155,8 @@ void TunicaCommand::param(int narg, char **arg)
 
   Variable *variable = input->variable;
   if (variable->find(name.c_str()) < 0) variable->set(name + " index " + quoted(arg[1]));
+  auto &names = declared[lmp];
+  if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
   const char *got = variable->retrieve(name.c_str());
   if (!got)
     error->all(FLERR, "deck variable {} cannot be evaluated; it must be a plain value{}", name,
@@ -186,7 +220,9 @@ void TunicaCommand::check(int narg, char **arg)
 
 void TunicaCommand::output(int narg, char **arg)
 {
-  if (narg != 1) error->all(FLERR, "tunica output: expected one output prefix, got {}", narg);
+  if (narg != 1 && !(narg == 2 && strcmp(arg[1], "keep") == 0))
+    error->all(FLERR, "tunica output: expected PREFIX [keep], got {} arguments", narg);
+  const bool keep = narg == 2;
   const std::string prefix = arg[0];
   if (prefix.empty()) error->all(FLERR, "tunica output: the output prefix is empty");
   const std::string dir = platform::path_dirname(prefix);
@@ -197,6 +233,97 @@ void TunicaCommand::output(int narg, char **arg)
   if (!ok)
     error->all(FLERR, "tunica output: cannot make the folder {} of the output prefix {}: {}", dir,
                prefix, utils::getsyserror());
+  // the lock: one run per prefix
+  Tunica::acquire_output(lmp, prefix);
+  if (!keep && comm->me == 0) {
+    for (const char *ext : {".dat", ".log"}) {
+      const std::string old = prefix + ext, aside = prefix + ".prev" + ext;
+      if (!platform::file_is_readable(old)) continue;
+      if (rename(old.c_str(), aside.c_str()) == 0)
+        utils::logmesg(lmp, "tunica output: moved {} of an earlier run to {}\n", old, aside);
+      else
+        error->warning(FLERR, "tunica output: cannot move {} aside: {}", old,
+                       utils::getsyserror());
+    }
+  }
   utils::logmesg(lmp, "@output {}\n", prefix);
   utils::flush_buffers(lmp);
+}
+
+/* tunica watch */
+
+void TunicaCommand::watch(int narg, char **)
+{
+  if (narg != 0) error->all(FLERR, "tunica watch takes no arguments");
+  if (!domain->box_exist) error->all(FLERR, "tunica watch: define the box first");
+  if (!modify->get_fix_by_id("TUNICA_RUN")) modify->add_fix("TUNICA_RUN all TUNICA/RUN");
+}
+
+/* tunica interrupted VAR */
+
+void TunicaCommand::interrupted(int narg, char **arg)
+{
+  if (narg != 1) error->all(FLERR, "tunica interrupted: expected a variable name");
+  auto fix = dynamic_cast<FixTunicaRun *>(modify->get_fix_by_id("TUNICA_RUN"));
+  const int stop = fix ? fix->check_stop() : Tunica::stop_requested_anywhere(lmp);
+  input->variable->set(fmt::format("{} equal {}", arg[0], stop));
+}
+
+/* tunica save FILE [VAR ...] */
+
+void TunicaCommand::save(int narg, char **arg)
+{
+  if (narg < 1) error->all(FLERR, "tunica save: expected a file name");
+  Variable *variable = input->variable;
+  std::string text = fmt::format("# tunica save: the deck variables and state at step {}\n",
+                                 update->ntimestep);
+  for (const auto &name : declared[lmp]) {
+    const char *value = variable->retrieve(name.c_str());
+    if (value) text += fmt::format("variable {} index {}\n", name, quoted(value));
+  }
+  for (int i = 1; i < narg; i++) {
+    if (variable->find(arg[i]) < 0) continue;    // optional state, e.g. of another predictor
+    const char *value = variable->retrieve(arg[i]);
+    if (!value) continue;
+    double v = 0.0;
+    if (!parse_number(value, v))
+      error->all(FLERR, "tunica save: variable {} = '{}' is not a number", arg[i], value);
+    text += fmt::format("variable {} equal {:.17g}\n", arg[i], v);
+  }
+  text += fmt::format("variable resume_step equal {}\n", update->ntimestep);
+  int ok = 1;
+  if (comm->me == 0) ok = write_atomic(arg[0], text);
+  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
+  if (!ok) error->all(FLERR, "tunica save: cannot write {}: {}", arg[0], utils::getsyserror());
+}
+
+/* tunica resume_table FILE K */
+
+void TunicaCommand::resume_table(int narg, char **arg)
+{
+  if (narg != 2) error->all(FLERR, "tunica resume_table: expected FILE K");
+  const std::string path = arg[0];
+  const double last = utils::numeric(FLERR, arg[1], false, lmp);
+  int ok = 1;
+  if (comm->me == 0) {
+    std::ifstream in(path);
+    ok = bool(in);
+    std::string line, text;
+    while (ok && std::getline(in, line)) {
+      if (line.rfind("# status ", 0) == 0) continue;
+      const std::size_t first = line.find_first_not_of(" \t");
+      if (first == std::string::npos) continue;
+      if (line[first] != '#') {
+        std::istringstream words(line);
+        double k;
+        if (!(words >> k) || k > last) continue;
+      }
+      text += line + "\n";
+    }
+    if (ok) ok = write_atomic(path, text);
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
+  if (!ok)
+    error->all(FLERR, "tunica resume_table: cannot read or rewrite {}: {}", path,
+               utils::getsyserror());
 }

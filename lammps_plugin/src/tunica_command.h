@@ -18,9 +18,31 @@
          Stop with ERROR: MESSAGE unless the condition (an `if`-style Boolean expression, after
          variable substitution) holds.
 
-     tunica output PREFIX
+     tunica output PREFIX [keep]
          Announce the output prefix of a scene: make the folder of PREFIX (with its parents),
-         and print "@output PREFIX" (the Python runner reads it).
+         lock it for this run (fix_tunica_run.h: a second run on the same prefix stops with an
+         ERROR naming this one; an ERROR of this run ends PREFIX.dat with a status line), move the results of an earlier run (PREFIX.dat, PREFIX.log) aside to
+         PREFIX.prev.dat and PREFIX.prev.log unless `keep` is given (a resumed run appends to
+         them), and print "@output PREFIX" (the Python runner reads it).
+
+     tunica save FILE [VAR ...]
+         Write a LAMMPS input FILE (through a temporary name) that defines every variable
+         declared so far with tunica param as an index variable with its current value, each
+         VAR (if defined) as an equal-style variable with its current value, and resume_step,
+         the current time step: what `-var resume yes` reads back to continue a run.
+
+     tunica resume_table FILE K
+         Keep the comment lines of the result table FILE and its rows whose first value is at
+         most K; drop its status line (a resumed run goes on writing it).
+
+     tunica watch
+         Once the box exists: make the internal fix TUNICA_RUN, which ends a run or minimize
+         at its next step when a stop is requested (fix_tunica_run.h), and holds the output
+         lock of the deck until it ends.
+
+     tunica interrupted VAR
+         Set the equal-style variable VAR to 1 if a stop was requested (SIGINT or SIGTERM to
+         lmp, or the Python runner's Ctrl-C), else 0, on every rank alike.
 
    The plugin also defines, when it is loaded, the index variable `tunica_inputs`: the folder
    of decks and include files that the decks use (see tunica_plugin.cpp). */
@@ -43,6 +65,10 @@ class TunicaCommand : public Command {
   void param(int, char **);
   void check(int, char **);
   void output(int, char **);
+  void watch(int, char **);
+  void interrupted(int, char **);
+  void save(int, char **);
+  void resume_table(int, char **);
   std::string substituted(const char *);
 };
 

@@ -5,6 +5,7 @@
 #include "bond_tunica_wlc.h"
 #include "compute_tunica_wlc.h"
 #include "fix_tunica_contacts.h"
+#include "fix_tunica_run.h"
 #include "pair_tunica.h"
 #include "tunica_command.h"
 
@@ -15,6 +16,8 @@
 #include "variable.h"
 
 #include <dlfcn.h>
+#include <signal.h>
+#include <sys/prctl.h>
 #include <unistd.h>
 
 #include <climits>
@@ -49,6 +52,10 @@ static Bond *bond_tunica_wlc_creator(LAMMPS *lmp) { return new BondTunicaWLC(lmp
 static Fix *fix_tunica_contacts_creator(LAMMPS *lmp, int narg, char **arg)
 {
   return new FixTunicaContacts(lmp, narg, arg);
+}
+static Fix *fix_tunica_run_creator(LAMMPS *lmp, int narg, char **arg)
+{
+  return new FixTunicaRun(lmp, narg, arg);
 }
 static Command *tunica_command_creator(LAMMPS *lmp) { return new TunicaCommand(lmp); }
 static Compute *compute_tunica_wlc_creator(LAMMPS *lmp, int narg, char **arg)
@@ -88,6 +95,19 @@ static std::string find_inputs(LAMMPS *lmp)
   return "";
 }
 
+// The lmp command of the LAMMPS wheel is a Python launcher that starts the executable as its
+// child; a signal to the launcher (timeout, a batch scheduler, kill) would leave the simulation
+// running. The launcher names itself in TUNICA_LAUNCHER_PID (tunica._plugin.launcher_plugin_dir,
+// the lammps.plugins entry point): its child asks for SIGTERM when it dies, which stops the run
+// cleanly.
+static void follow_the_launcher()
+{
+  const char *launcher = getenv("TUNICA_LAUNCHER_PID");
+  if (!launcher || atol(launcher) != (long) getppid()) return;
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if ((long) getppid() != atol(launcher)) raise(SIGTERM);    // the launcher died meanwhile
+}
+
 // define the index variable tunica_inputs (unless -var tunica_inputs ... has set it)
 static void define_inputs_variable(LAMMPS *lmp)
 {
@@ -125,10 +145,14 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   add("fix", "TUNICA/CONTACTS",
       "internal: contact state of pair tunica jkr (one per pair style instance)",
       (lammpsplugin_factory2 *) &fix_tunica_contacts_creator);
+  add("fix", "TUNICA/RUN", "internal: output lock, status line and stop requests of a scene",
+      (lammpsplugin_factory2 *) &fix_tunica_run_creator);
   add("command", "tunica",
       "deck services: tunica param (declare and check a deck variable), check, output",
       (lammpsplugin_factory1 *) &tunica_command_creator);
   add("compute", "tunica/wlc", "statistics of bond tunica/wlc (bonds past zcont, largest z)",
       (lammpsplugin_factory2 *) &compute_tunica_wlc_creator);
   define_inputs_variable(static_cast<LAMMPS *>(lmp));
+  follow_the_launcher();
+  Tunica::install_signal_handlers();
 }

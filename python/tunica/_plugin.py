@@ -19,6 +19,15 @@ def plugin_dir() -> str:
     return str(Path(__file__).resolve().parent)
 
 
+def launcher_plugin_dir() -> str:
+    """The ``lammps.plugins`` entry point: called by the ``lmp`` launcher of the LAMMPS wheel
+    (a Python process that starts the LAMMPS executable as its child) before it starts it. It
+    records the launcher's pid, so that the plugin in the child stops the run when the launcher
+    is killed (tunica_plugin.cpp, follow_the_launcher)."""
+    os.environ["TUNICA_LAUNCHER_PID"] = str(os.getpid())
+    return plugin_dir()
+
+
 def plugin_path() -> Path:
     """Full path of the compiled LAMMPS plugin."""
     return Path(plugin_dir()) / PLUGIN_NAME
@@ -69,3 +78,23 @@ def add_to_plugin_path() -> None:
     paths = [p for p in os.environ.get("LAMMPS_PLUGIN_PATH", "").split(":") if p]
     if here not in paths:
         os.environ["LAMMPS_PLUGIN_PATH"] = ":".join([here] + paths)
+
+
+def _plugin_library():
+    """The loaded plugin library (LAMMPS has loaded it: the same file gives the same handle)."""
+    return ctypes.CDLL(str(plugin_path()))
+
+
+def request_stop() -> None:
+    """Ask a LAMMPS run of this process (in another thread) to stop at its next step."""
+    _plugin_library().tunica_request_stop()
+
+
+def clear_stop() -> None:
+    """Forget a stop request (before a new run)."""
+    _plugin_library().tunica_clear_stop()
+
+
+def release_guards() -> None:
+    """Release the output locks of the runs of this process (after their LAMMPS instance)."""
+    _plugin_library().tunica_release_guards()

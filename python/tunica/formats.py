@@ -344,6 +344,20 @@ class Table:
         return self.columns[name]
 
 
+def end_table(path: str | os.PathLike, status: str) -> bool:
+    """Append ``# status <status>`` to the result table `path` unless it already ends with a
+    status line (or does not exist). Returns whether it appended."""
+    path = Path(path)
+    if not path.is_file():
+        return False
+    lines = [ln for ln in path.read_text(errors="replace").splitlines() if ln.strip()]
+    if lines and lines[-1].startswith("# status "):
+        return False
+    with open(path, "a") as f:
+        f.write(f"# status {' '.join(status.split())}\n")
+    return True
+
+
 def read_table(path: str | os.PathLike) -> Table:
     """Read a result table: comment lines ('#'), the column names (the last comment line
     before the first row), rows of numbers, and the status line.

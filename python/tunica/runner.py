@@ -20,6 +20,7 @@ import collections
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 import threading
 import time
@@ -27,7 +28,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Mapping
 
-from . import _plugin, decks
+from . import _plugin, decks, formats
 
 OUTPUT_MARKER = "@output "
 
@@ -202,6 +203,11 @@ def run_deck(deck: str | os.PathLike, variables: Mapping[str, Any] | None = None
             _run_subprocess(deck, values, nprocs, cwd, seen, timeout)
     except LammpsError as err:
         err.log = _log_of(result.output, cwd)
+        # a table the deck could not end (an ERROR): its status line says why
+        if result.output is not None:
+            table = result.output.with_name(result.output.name + ".dat")
+            formats.end_table(table if cwd is None or table.is_absolute() else Path(cwd) / table,
+                              "error: " + err.error.removeprefix("ERROR: "))
         raise
     finally:
         result.wall = time.perf_counter() - t0
@@ -256,29 +262,60 @@ class _FileTail(threading.Thread):
 
 def _run_in_process(deck: Path, values: dict[str, str], lmp: Any,
                     seen: Callable[[str], None]) -> None:
+    """Run the deck in a worker thread, so that Ctrl-C reaches this (main) thread while LAMMPS
+    runs: it asks the plugin to stop the run at its next step (the deck then writes its status
+    line and ends), waits for that, and raises KeyboardInterrupt."""
+    outcome: dict[str, BaseException] = {}
+    done = threading.Event()
     with tempfile.TemporaryDirectory(prefix="tunica_run_") as tmp:
         screen = Path(tmp) / "screen.txt"
-        own = lmp is None
-        if own:
-            import tunica
 
-            # -nonbuf: the screen file is read while LAMMPS writes it
-            lmp = tunica.lammps(cmdargs=["-nocite", "-log", "none", "-screen", str(screen),
-                                         "-nonbuf"])
-        tail = _FileTail(screen, seen)
-        tail.start()
-        try:
-            for name, value in values.items():
-                lmp.command(variable_command(name, value))
-            lmp.file(str(deck))
-        except Exception as exc:  # the lammps module raises a plain Exception on an ERROR
-            raise LammpsError(str(exc), deck) from None
-        finally:
-            tail.finish()
-            if own:
-                lmp.close()
-            else:
-                lmp.flush_buffers()
+        def work() -> None:
+            instance, tail = lmp, None
+            try:
+                if instance is None:
+                    import tunica
+
+                    # -nonbuf: the screen file is read while LAMMPS writes it
+                    instance = tunica.lammps(cmdargs=["-nocite", "-log", "none", "-screen",
+                                                      str(screen), "-nonbuf"])
+                tail = _FileTail(screen, seen)
+                tail.start()
+                for name, value in values.items():
+                    instance.command(variable_command(name, value))
+                instance.file(str(deck))
+            except Exception as exc:  # the lammps module raises a plain Exception on an ERROR
+                outcome["error"] = exc
+            finally:
+                if tail is not None:
+                    tail.finish()
+                if lmp is None and instance is not None:
+                    instance.close()
+                elif instance is not None:
+                    instance.flush_buffers()
+                _plugin.release_guards()
+                done.set()
+
+        _plugin.clear_stop()
+        worker = threading.Thread(target=work, name="tunica-lammps", daemon=True)
+        worker.start()
+        interrupted = False
+        # an Event, not Thread.join(): a KeyboardInterrupt inside join() can leave the thread
+        # marked as stopped while it still runs (CPython)
+        while not done.is_set():
+            try:
+                done.wait(0.1)
+            except KeyboardInterrupt:
+                if interrupted:
+                    raise
+                interrupted = True
+                _plugin.request_stop()
+                print("tunica: stopping the run at its next step (Ctrl-C again to stop "
+                      "waiting)", file=sys.stderr, flush=True)
+    if interrupted:
+        raise KeyboardInterrupt(f"{deck.name} was interrupted; what it finished is kept")
+    if "error" in outcome:
+        raise LammpsError(str(outcome["error"]), deck) from None
 
 
 def _run_subprocess(deck: Path, values: dict[str, str], nprocs: int,
@@ -295,6 +332,7 @@ def _run_subprocess(deck: Path, values: dict[str, str], nprocs: int,
                                 cwd=cwd, env=lmp_environment(), errors="replace")
         lines: list[str] = []
         deadline = None if timeout is None else time.monotonic() + timeout
+        interrupted = False
         try:
             assert proc.stdout is not None
             for line in proc.stdout:
@@ -306,6 +344,18 @@ def _run_subprocess(deck: Path, values: dict[str, str], nprocs: int,
                     proc.terminate()
                     raise LammpsError(f"ERROR: timeout after {timeout} s", deck)
             rc = proc.wait()
+        except KeyboardInterrupt:
+            # SIGTERM: LAMMPS stops at its next step and the deck writes its status line
+            interrupted = True
+            proc.terminate()
+            try:
+                for line in proc.stdout or []:
+                    seen(line.rstrip("\n"))
+                proc.wait(timeout=120)
+            except (subprocess.TimeoutExpired, KeyboardInterrupt):
+                proc.kill()
+            raise KeyboardInterrupt(f"{deck.name} was interrupted; what it finished is kept") \
+                from None
         except BaseException:
             if proc.poll() is None:
                 proc.terminate()
