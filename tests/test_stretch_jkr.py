@@ -163,3 +163,19 @@ def test_deck_rejects_bad_rupture_drop(tmp):
                           capture_output=True, text=True, cwd=tmp, timeout=120)
     assert proc.returncode != 0
     assert "deck variable rupture_drop = 1.5 must lie in [0,1)" in proc.stdout
+
+
+def test_contacts_change_on_accepted_configurations_only(tmp, jkr):
+    """the contact state follows accepted configurations (fix_tunica_contacts.h), so the line
+    search and its largest step do not decide which contacts break: the same peak and
+    rupture for dmax 0.5 to 2 um and every line search; between them the multistable JKR
+    network may settle in other local minima, within 5 % of the peak stress"""
+    for dmax, line in [(0.5, "quadratic"), (2.0, "backtrack"), (1.0, "forcezero")]:
+        other = run_python(tmp, f"jkr_{dmax}_{line}", **SMALL, **SETTINGS, dmax=dmax,
+                           linesearch=line)
+        assert other.status == "ruptured"
+        assert other.lambda_rupture == pytest.approx(jkr.lambda_rupture, abs=1e-9)
+        assert other.lambda_peak == pytest.approx(jkr.lambda_peak, abs=1e-9)
+        assert other.sigma_peak == pytest.approx(jkr.sigma_peak, rel=1e-3)
+        n = min(len(other), len(jkr))
+        assert np.max(np.abs(other.sigma[:n] - jkr.sigma[:n])) < 0.05 * jkr.sigma_peak

@@ -174,6 +174,9 @@ void BondTunicaWLC::check_length(int i1, int i2, int type, double r, double lmax
     double dr[3];
     length = std::sqrt(frame.ref_delta(xref[i1], xref[i2], dr));
     where = "in the reference configuration";
+    if (!(length > 1e-9 * radsum))
+      Tunica::coincident_references(lmp, "bond tunica/wlc", atom->tag[i1], atom->tag[i2],
+                                    xref[i1]);
   }
   if (length >= lmax)
     error->one(FLERR, "bond tunica/wlc: bond type {} between atoms {} and {} is {} long {}, "
@@ -265,7 +268,10 @@ void BondTunicaWLC::init_style()
     if (setflag[i] && aniso[i]) any_aniso = 1;
   xref_index = any_aniso ? Tunica::find_reference(lmp, "bond tunica/wlc")
                          : Tunica::find_reference_optional(lmp);
-  if (xref_index >= 0) Tunica::record_reference_box(lmp, frame);
+  if (xref_index >= 0) {
+    Tunica::record_reference_box(lmp, frame);
+    Tunica::check_references_in_box(lmp, frame, xref_index, "bond tunica/wlc");
+  }
   wcache_calls = -1;
 }
 

@@ -29,6 +29,7 @@ PairTunica::PairTunica(LAMMPS *lmp) : Pair(lmp)
   maxrad = nullptr;
   xref_index = -1;
   any_aniso = 0;
+  check_reference = 0;
   contacts = nullptr;
   // one contact state per instance, so that two tunica sub-styles of pair hybrid keep theirs
   contact_id = "TUNICA_CONTACTS_" + std::to_string(instance_me);
@@ -113,9 +114,28 @@ inline double PairTunica::pair_range(const Coeff &c, double radi, double radj) c
   return range;
 }
 
+// Once per run: no two cells within range may share a reference position (an unset reference
+// configuration gives every cell the position 0 and every pair the axial values).
+void PairTunica::check_references()
+{
+  check_reference = 0;
+  double **xref = atom->darray[xref_index];
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      double dr[3];
+      const double radsum = atom->radius[i] + atom->radius[j];
+      if (!(frame.ref_delta(xref[i], xref[j], dr) > 1e-18 * radsum * radsum))
+        Tunica::coincident_references(lmp, "pair tunica", atom->tag[i], atom->tag[j], xref[i]);
+    }
+  }
+}
+
 void PairTunica::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  if (check_reference) check_references();
   with_model(model, [this](auto m) { dispatch_eval<decltype(m)>(); });
   if (vflag_fdotr) virial_fdotr_compute();
 }
@@ -403,7 +423,9 @@ void PairTunica::init_style()
   if (any_aniso) {
     xref_index = Tunica::find_reference(lmp, "pair tunica");
     Tunica::record_reference_box(lmp, frame);
+    Tunica::check_references_in_box(lmp, frame, xref_index, "pair tunica");
   }
+  check_reference = any_aniso;
 
   if (info().history) {
     if (!atom->tag_enable)

@@ -41,6 +41,7 @@ class PairTunica : public Pair {
   double *maxrad;          // largest radius per atom type, for cutoffs
   int xref_index;          // per-atom reference positions (custom d2_xref), -1 if unused
   int any_aniso;
+  int check_reference;    // the next compute() checks the reference positions first
   class FixTunicaContacts *contacts;    // contact state of a history model, else nullptr
   std::string contact_id;    // its fix ID: TUNICA_CONTACTS_<instance>, or the one in a restart
 
@@ -48,6 +49,7 @@ class PairTunica : public Pair {
   int nparam() const;    // coefficients per direction: model + attraction
 
   virtual void allocate();
+  void check_references();
   template <class MODEL, bool ANISO, bool WLC, int EVMODE> void eval();
   template <class MODEL> void dispatch_eval();
   template <class MODEL, bool WLC>

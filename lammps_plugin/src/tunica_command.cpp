@@ -85,9 +85,6 @@ std::vector<std::string> choices(const std::string &spec)
   return words;
 }
 
-// the variables declared with tunica param, per LAMMPS instance, in order (tunica save)
-std::map<LAMMPS_NS::LAMMPS *, std::vector<std::string>> declared;
-
 // write a text file through a temporary name and a rename (rank 0 only)
 bool write_atomic(const std::string &path, const std::string &text)
 {
@@ -98,6 +95,8 @@ bool write_atomic(const std::string &path, const std::string &text)
   if (fclose(fp) != 0 || !ok) return false;
   return rename(tmp.c_str(), path.c_str()) == 0;
 }
+
+constexpr const char *DECLARED = "tunica_declared";
 
 std::string quoted(const std::string &value)
 {
@@ -141,10 +140,10 @@ void TunicaCommand::param(int narg, char **arg)
                       "arguments", narg);
   const std::string name = arg[0], kind = arg[2];
   const bool with_spec = kind == "real" || kind == "int" || kind == "choice";
-  const bool simple = kind == "yesno" || kind == "string" || kind == "file";
+  const bool simple = kind == "yesno" || kind == "string" || kind == "word" || kind == "file";
   if (!with_spec && !simple)
     error->all(FLERR, "tunica param {}: unknown kind '{}' (expected real, int, choice, yesno, "
-                      "string or file)", name, kind);
+                      "word, string or file)", name, kind);
   const int nfixed = with_spec ? 4 : 3;
   if (narg < nfixed || narg > nfixed + 1)
     error->all(FLERR, "tunica param {}: kind {} takes {}a description, got {} arguments", name,
@@ -155,8 +154,7 @@ void TunicaCommand::param(int narg, char **arg)
 
   Variable *variable = input->variable;
   if (variable->find(name.c_str()) < 0) variable->set(name + " index " + quoted(arg[1]));
-  auto &names = declared[lmp];
-  if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  remember_declared(name);
   const char *got = variable->retrieve(name.c_str());
   if (!got)
     error->all(FLERR, "deck variable {} cannot be evaluated; it must be a plain value{}", name,
@@ -188,6 +186,11 @@ void TunicaCommand::param(int narg, char **arg)
   } else if (kind == "file") {
     if (!platform::file_is_readable(value))
       error->all(FLERR, "deck variable {} = '{}' is not a readable file{}", name, value, about);
+  } else if (value.find_first_not_of(" \t") == std::string::npos) {
+    error->all(FLERR, "deck variable {} = '{}' must not be empty{}", name, value, about);
+  } else if (kind == "word" && value.find_first_of(" \t") != std::string::npos) {
+    error->all(FLERR, "deck variable {} = '{}' must be one word (a name or path without "
+                      "spaces){}", name, value, about);
   }
 }
 
@@ -269,6 +272,23 @@ void TunicaCommand::interrupted(int narg, char **arg)
   input->variable->set(fmt::format("{} equal {}", arg[0], stop));
 }
 
+/* The names declared with tunica param, in order, live in the LAMMPS string variable
+   tunica_declared of the instance (so they go with it, and a resume file carries them). */
+
+std::vector<std::string> TunicaCommand::declared_names()
+{
+  const char *list = input->variable->retrieve(DECLARED);
+  return list ? utils::split_words(list) : std::vector<std::string>();
+}
+
+void TunicaCommand::remember_declared(const std::string &name)
+{
+  std::vector<std::string> names = declared_names();
+  if (std::find(names.begin(), names.end(), name) != names.end()) return;
+  names.push_back(name);
+  input->variable->set(fmt::format("{} string {}", DECLARED, quoted(utils::join_words(names, " "))));
+}
+
 /* tunica save FILE [VAR ...] */
 
 void TunicaCommand::save(int narg, char **arg)
@@ -277,10 +297,13 @@ void TunicaCommand::save(int narg, char **arg)
   Variable *variable = input->variable;
   std::string text = fmt::format("# tunica save: the deck variables and state at step {}\n",
                                  update->ntimestep);
-  for (const auto &name : declared[lmp]) {
+  const std::vector<std::string> names = declared_names();
+  for (const auto &name : names) {
     const char *value = variable->retrieve(name.c_str());
     if (value) text += fmt::format("variable {} index {}\n", name, quoted(value));
   }
+  // a resumed run declares fewer variables (no sample, no model): it keeps the list
+  text += fmt::format("variable {} string {}\n", DECLARED, quoted(utils::join_words(names, " ")));
   for (int i = 1; i < narg; i++) {
     if (variable->find(arg[i]) < 0) continue;    // optional state, e.g. of another predictor
     const char *value = variable->retrieve(arg[i]);

@@ -9,7 +9,8 @@
            int SPEC     an integer in SPEC
            choice SPEC  one of the words of SPEC, e.g. affine|secant
            yesno        yes or no
-           string       any text
+           word         one word: a name or a path without spaces
+           string       any text that is not empty
            file         the name of an existing, readable file
          DOC is a short description, shown in the error message. The Python package reads the
          same lines (tunica.decks), so names, defaults and ranges have one source.
@@ -53,6 +54,7 @@
 #include "command.h"
 
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -70,6 +72,8 @@ class TunicaCommand : public Command {
   void save(int, char **);
   void resume_table(int, char **);
   std::string substituted(const char *);
+  std::vector<std::string> declared_names();
+  void remember_declared(const std::string &name);
 };
 
 }    // namespace LAMMPS_NS

@@ -52,7 +52,37 @@ void record_reference_box(LAMMPS *lmp, Frame &frame)
     lmp->error->all(FLERR, "tunica styles: anisotropy with a periodic triclinic box is not supported");
   const int per[3] = {lmp->domain->xperiodic, lmp->domain->yperiodic, lmp->domain->zperiodic};
   for (int k = 0; k < 3; ++k) frame.lref[k] = per[k] ? lmp->domain->prd[k] : 0.0;
+  for (int k = 0; k < 3; ++k) frame.reflo[k] = per[k] ? lmp->domain->boxlo[k] : 0.0;
   frame.have_lref = 1;
+}
+
+void check_references_in_box(LAMMPS *lmp, const Frame &frame, int xref_index, const char *style)
+{
+  if (xref_index < 0) return;
+  double **xref = lmp->atom->darray[xref_index];
+  const int nlocal = lmp->atom->nlocal;
+  for (int k = 0; k < 3; ++k) {
+    if (frame.lref[k] <= 0.0) continue;
+    const double tol = 1e-6 * frame.lref[k];
+    const double lo = frame.reflo[k] - tol, hi = frame.reflo[k] + frame.lref[k] + tol;
+    for (int i = 0; i < nlocal; ++i)
+      if (!(xref[i][k] >= lo && xref[i][k] <= hi))
+        lmp->error->one(FLERR, "{}: atom {} has its reference position {} = {} outside the "
+                               "periodic reference box [{}, {}]: the reference configuration "
+                               "must lie in the box it was made in",
+                        style, lmp->atom->tag[i], "xyz"[k], xref[i][k], frame.reflo[k],
+                        frame.reflo[k] + frame.lref[k]);
+  }
+}
+
+void coincident_references(LAMMPS *lmp, const char *style, long tag1, long tag2,
+                           const double *xref)
+{
+  lmp->error->one(FLERR, "{}: atoms {} and {} have the same reference position ({} {} {}): the "
+                         "reference configuration is not set (a data file without its "
+                         "Reference section? read it with: read_data FILE fix Reference NULL "
+                         "Reference)", style, tag1, tag2, xref[0], xref[1], xref[2]);
+  throw;    // unreachable: error->one does not return
 }
 
 void write_frame(FILE *fp, const Frame &frame)
@@ -61,6 +91,7 @@ void write_frame(FILE *fp, const Frame &frame)
   fwrite(frame.dir, sizeof(double), 3, fp);
   fwrite(frame.origin, sizeof(double), 3, fp);
   fwrite(frame.lref, sizeof(double), 3, fp);
+  fwrite(frame.reflo, sizeof(double), 3, fp);
   fwrite(&frame.have_lref, sizeof(int), 1, fp);
 }
 
@@ -71,12 +102,14 @@ void read_frame(LAMMPS *lmp, FILE *fp, Frame &frame)
     utils::sfread(FLERR, frame.dir, sizeof(double), 3, fp, nullptr, lmp->error);
     utils::sfread(FLERR, frame.origin, sizeof(double), 3, fp, nullptr, lmp->error);
     utils::sfread(FLERR, frame.lref, sizeof(double), 3, fp, nullptr, lmp->error);
+    utils::sfread(FLERR, frame.reflo, sizeof(double), 3, fp, nullptr, lmp->error);
     utils::sfread(FLERR, &frame.have_lref, sizeof(int), 1, fp, nullptr, lmp->error);
   }
   MPI_Bcast(&frame.kind, 1, MPI_INT, 0, lmp->world);
   MPI_Bcast(frame.dir, 3, MPI_DOUBLE, 0, lmp->world);
   MPI_Bcast(frame.origin, 3, MPI_DOUBLE, 0, lmp->world);
   MPI_Bcast(frame.lref, 3, MPI_DOUBLE, 0, lmp->world);
+  MPI_Bcast(frame.reflo, 3, MPI_DOUBLE, 0, lmp->world);
   MPI_Bcast(&frame.have_lref, 1, MPI_INT, 0, lmp->world);
 }
 

@@ -22,12 +22,14 @@ struct Frame {
   double origin[3] = {0.0, 0.0, 0.0};    // CYLINDER: a point on the vessel axis
   // reference periodic box lengths (0 = not periodic); set once, from the box at first init
   double lref[3] = {0.0, 0.0, 0.0};
+  double reflo[3] = {0.0, 0.0, 0.0};    // lower bounds of that box
   int have_lref = 0;
 
   Frame with_reference_box_of(const Frame &other) const
   {
     Frame f = *this;
     for (int k = 0; k < 3; ++k) f.lref[k] = other.lref[k];
+    for (int k = 0; k < 3; ++k) f.reflo[k] = other.reflo[k];
     f.have_lref = other.have_lref;
     return f;
   }
@@ -72,6 +74,16 @@ int parse_frame(LAMMPS_NS::LAMMPS *lmp, const char *style, Frame &frame, int nar
 
 // Record the reference periodic box from the current box, unless already recorded.
 void record_reference_box(LAMMPS_NS::LAMMPS *lmp, Frame &frame);
+
+// Stop with an error when a local atom's reference position lies outside the reference box
+// along a periodic axis (its periodic images could not be undone).
+void check_references_in_box(LAMMPS_NS::LAMMPS *lmp, const Frame &frame, int xref_index,
+                             const char *style);
+
+// The error for two cells with the same reference position: a reference configuration that
+// was never set (a data file without its Reference section) leaves every position at 0.
+[[noreturn]] void coincident_references(LAMMPS_NS::LAMMPS *lmp, const char *style, long tag1,
+                                        long tag2, const double *xref);
 
 void write_frame(FILE *fp, const Frame &frame);
 void read_frame(LAMMPS_NS::LAMMPS *lmp, FILE *fp, Frame &frame);

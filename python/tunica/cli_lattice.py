@@ -28,6 +28,9 @@ def _parser() -> argparse.ArgumentParser:
     common.add_argument("--length", type=float, help="axial length [um]")
     common.add_argument("--pad", type=float,
                         help="box padding per side as a fraction of the extent (0.5)")
+    common.add_argument("--max-cells", type=int, dest="max_cells",
+                        help=f"refuse a larger sample ({lat.MAX_CELLS}; about "
+                             f"{lat.BYTES_PER_CELL} bytes of memory per cell while building)")
     bent = argparse.ArgumentParser(add_help=False)
     bent.add_argument("--inner-radius", type=float, help="lumen radius [um] (1400)")
     bent.add_argument("--tol", type=float, help="relative bond tolerance (0.03; with "
@@ -58,7 +61,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         lattice = BUILDERS[geometry](**kwargs)
         formats.write_data(lattice, output)
-    except (ValueError, OSError) as err:
+    except (ValueError, TypeError, OSError, OverflowError, MemoryError) as err:
         print(f"ERROR: {err}", file=sys.stderr)
         return 2
     print(f"{lat.summary(lattice)} -> {output}")

@@ -31,7 +31,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Mapping
 
-KINDS = ("real", "int", "choice", "yesno", "string", "file")
+KINDS = ("real", "int", "choice", "yesno", "word", "string", "file")
 _INCLUDE = re.compile(r"(?:^|[\s\"'])include\s+([^\s\"']+)")
 _INDEX = re.compile(r"^variable\s+(\S+)\s+index\s+(.+)$")
 
@@ -103,8 +103,11 @@ class Param:
                              f"{', '.join(self.choices)}{about}")
         if self.kind == "file" and not os.path.isfile(text):
             raise ValueError(f"{self.name} = {value!r} is not a file{about}")
-        if self.kind == "string" and not text.strip():
+        if self.kind in ("string", "word") and not text.strip():
             raise ValueError(f"{self.name} = {value!r} must not be empty{about}")
+        if self.kind == "word" and len(text.split()) != 1:
+            raise ValueError(f"{self.name} = {value!r} must be one word (a name or path without "
+                             f"spaces){about}")
         return text
 
 

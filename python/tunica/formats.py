@@ -377,7 +377,7 @@ def read_table(path: str | os.PathLike) -> Table:
             if line.startswith("#"):
                 if line.startswith("# status "):
                     status_line = line
-                    status = line.split()[2]
+                    status = line.split()[2].rstrip(":")
                 else:
                     header.append(line)
                 continue

@@ -37,6 +37,9 @@ DEFAULT_PAD = 0.5  # box padding on each side, as a fraction of the sample exten
 MIN_PAD_RADII = 4.0  # ... but at least this many cell radii
 FIT_EPS = 1e-9  # relative slack when deciding whether cells fit in a length
 REFERENCE_FIX = "Reference"
+#: largest lattice made without asking (cells); about 1 KiB of memory per cell while building
+MAX_CELLS = 2_000_000
+BYTES_PER_CELL = 1024
 
 
 # --------------------------------------------------------------------------------------------
@@ -148,6 +151,26 @@ def _check_positive(name: str, value: Any, unit: str = "um") -> float:
     return v
 
 
+def _check_bool(name: str, value: Any) -> bool:
+    """A flag given as True or False; anything else (e.g. the string "false") is an error."""
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    raise TypeError(f"{name} = {value!r} must be True or False")
+
+
+def _check_size(count: float, max_cells: int | None) -> None:
+    """Refuse a lattice of about `count` cells above `max_cells` (default MAX_CELLS) before it
+    is built, with its memory estimate."""
+    limit = MAX_CELLS if max_cells is None else max_cells
+    if not (isinstance(limit, (int, np.integer)) and not isinstance(limit, bool) and limit > 0):
+        raise ValueError(f"max_cells = {max_cells!r} must be a positive integer")
+    if not count <= limit:
+        gib = count * BYTES_PER_CELL / 2**30
+        raise ValueError(f"the sample would have about {count:.3g} cells ({gib:.3g} GiB to "
+                         f"build), above max_cells = {limit}; raise max_cells "
+                         f"(--max-cells) if this machine has the memory")
+
+
 def _check_range(name: str, value: Any, lo: float, hi: float) -> float:
     """Return value as float if finite and lo <= value < hi, else raise ValueError."""
     v = _as_float(name, value)
@@ -183,10 +206,11 @@ def _n_layers(thickness: float, radius: float) -> int:
     n = fit_count(thickness, dz, d)
     if n < 1:
         raise ValueError(
-            f"thickness = {thickness:g} um is smaller than one cell diameter ({d:g} um)")
+            f"thickness = {thickness:g} um is smaller than one cell diameter ({d:g} um, "
+            f"radius = {radius:g} um)")
     if n < 2:
         raise ValueError(f"thickness = {thickness:g} um fits only one layer of cells; two "
-                         f"layers need at least {d + dz:.4g} um")
+                         f"layers need at least {d + dz:.4g} um (radius = {radius:g} um)")
     return n
 
 
@@ -194,10 +218,12 @@ def _check_length(name: str, value: float, radius: float, needed: float) -> None
     """Raise ValueError if `value` [um] is below one cell diameter or below `needed`."""
     d = 2.0 * radius
     if value < d * (1.0 - FIT_EPS):
-        raise ValueError(f"{name} = {value:g} um is smaller than one cell diameter ({d:g} um)")
+        raise ValueError(f"{name} = {value:g} um is smaller than one cell diameter ({d:g} um, "
+                         f"radius = {radius:g} um)")
     if value < needed * (1.0 - FIT_EPS):
         raise ValueError(f"{name} = {value:g} um is too small for one cell in every lattice row"
-                         f" of every layer (needs at least {needed:.4g} um)")
+                         f" of every layer (needs at least {needed:.4g} um for radius = "
+                         f"{radius:g} um)")
 
 
 # --------------------------------------------------------------------------------------------
@@ -368,7 +394,8 @@ def bulk_mask(lattice: Lattice, margin: float | None = None) -> np.ndarray:
 # geometries
 # --------------------------------------------------------------------------------------------
 def hcp_strip(length: float = 7210.0, width: float = 2810.0, thickness: float = 320.0,
-              radius: float = 36.0, pad: float = DEFAULT_PAD) -> Lattice:
+              radius: float = 36.0, pad: float = DEFAULT_PAD,
+              max_cells: int | None = None) -> Lattice:
     """Flat HCP strip: x axial (length), y circumferential (width), z radial (thickness).
 
     Every cell lies fully inside length x width x thickness: the layer count n is the largest
@@ -388,6 +415,9 @@ def hcp_strip(length: float = 7210.0, width: float = 2810.0, thickness: float = 
         Cell radius R [um].
     pad : float
         Box padding as a fraction of the sample extent per side.
+    max_cells : int, optional
+        Refuse (ValueError, with the memory estimate) a sample of more cells than this
+        (default ``MAX_CELLS``), before anything is allocated.
 
     Returns
     -------
@@ -398,6 +428,8 @@ def hcp_strip(length: float = 7210.0, width: float = 2810.0, thickness: float = 
     thickness = _check_positive("thickness", thickness)
     radius = _check_positive("radius", radius)
     pad = _check_range("pad", pad, 0.0, math.inf)
+    _check_size(thickness / layer_spacing(radius) * length / row_spacing(radius)
+                * width / (2 * radius), max_cells)
     n_layers = _n_layers(thickness, radius)
     _check_length("length", length, radius, 2.0 * radius + radius / math.sqrt(3.0))
     _check_length("width", width, radius, 3.0 * radius)
@@ -415,8 +447,8 @@ def hcp_strip(length: float = 7210.0, width: float = 2810.0, thickness: float = 
 
 def ring(inner_radius: float = 1400.0, thickness: float = 320.0, length: float = 320.0,
          radius: float = 36.0, angle: float = 360.0, cut: bool = True,
-         tol: float | None = None, pad: float = DEFAULT_PAD, equal_counts: bool = False
-         ) -> Lattice:
+         tol: float | None = None, pad: float = DEFAULT_PAD, equal_counts: bool = False,
+         max_cells: int | None = None) -> Lattice:
     """Ring or ring segment about the x axis, made by bending planar HCP layers.
 
     Layer k has its cell centres at radius r_k = inner_radius + R + k 2R sqrt(2/3); its lattice
@@ -467,18 +499,21 @@ def ring(inner_radius: float = 1400.0, thickness: float = 320.0, length: float =
         Box padding per side as a fraction of the sample extent (at least 4R).
     equal_counts : bool
         Same number of cells per row in every layer (bent slab), see above.
+    max_cells : int, optional
+        Refuse a sample of more cells than this (default ``MAX_CELLS``), see
+        :func:`hcp_strip`.
 
     Returns
     -------
     Lattice
     """
     return _bent_lattice("ring", inner_radius, thickness, length, radius, angle, cut, tol, pad,
-                         equal_counts)
+                         equal_counts, max_cells)
 
 
 def tube(inner_radius: float = 1400.0, thickness: float = 320.0, length: float = 3000.0,
          radius: float = 36.0, tol: float | None = None, pad: float = DEFAULT_PAD,
-         equal_counts: bool = False) -> Lattice:
+         equal_counts: bool = False, max_cells: int | None = None) -> Lattice:
     """Closed tube about the x axis: a full ring without cut of the given axial length.
 
     See :func:`ring` for the construction and for what bending does to the neighbour
@@ -500,18 +535,20 @@ def tube(inner_radius: float = 1400.0, thickness: float = 320.0, length: float =
         Box padding per side as a fraction of the sample extent (at least 4R).
     equal_counts : bool
         Same number of cells per row in every layer (bent slab).
+    max_cells : int, optional
+        Refuse a sample of more cells than this (default ``MAX_CELLS``).
 
     Returns
     -------
     Lattice
     """
     return _bent_lattice("tube", inner_radius, thickness, length, radius, 360.0, False, tol, pad,
-                         equal_counts)
+                         equal_counts, max_cells)
 
 
 def _bent_lattice(geometry: str, inner_radius: float, thickness: float, length: float,
                   radius: float, angle: float, cut: bool, tol: float | None, pad: float,
-                  equal_counts: bool) -> Lattice:
+                  equal_counts: bool, max_cells: int | None) -> Lattice:
     """Shared builder of :func:`ring` and :func:`tube` (arguments as there)."""
     inner_radius = _check_positive("inner_radius", inner_radius)
     thickness = _check_positive("thickness", thickness)
@@ -521,6 +558,11 @@ def _bent_lattice(geometry: str, inner_radius: float, thickness: float, length: 
     if not (math.isfinite(angle) and 0.0 < angle <= 360.0):
         raise ValueError(f"angle = {angle:g} deg must be in (0, 360]")
     pad = _check_range("pad", pad, 0.0, math.inf)
+    cut = _check_bool("cut", cut)
+    equal_counts = _check_bool("equal_counts", equal_counts)
+    mean_radius = inner_radius + 0.5 * thickness
+    _check_size(thickness / layer_spacing(radius) * length / row_spacing(radius)
+                * math.radians(angle) * mean_radius / (2 * radius), max_cells)
     n_layers = _n_layers(thickness, radius)
     _check_length("length", length, radius, 2.0 * radius + radius / math.sqrt(3.0))
 

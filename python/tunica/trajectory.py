@@ -126,13 +126,14 @@ class StretchAnalysis(AnalysisBase):
         for name, value in (("radius", radius), ("grip", grip)):
             if not (isinstance(value, (int, float)) and value > 0 and np.isfinite(value)):
                 raise ValueError(f"{name} = {value!r} um must be a positive number")
+        if slab is not None and not (isinstance(slab, (int, float)) and slab > 0
+                                     and np.isfinite(slab)):
+            raise ValueError(f"slab = {slab!r} um must be a positive number")
         self.atoms = atomgroup
         self.direction = direction
         self.pull, self.lateral = measure.PULL[direction]
         self.radius, self.grip = float(radius), float(grip)
         self.slab = 4.0 * self.radius if slab is None else float(slab)
-        if not (self.slab > 0):
-            raise ValueError(f"slab = {slab!r} um must be positive")
 
     def _prepare(self):
         n = self.n_frames

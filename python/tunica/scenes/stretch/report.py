@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -20,7 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from ... import experiment, formats
-from .result import StretchResult, load
+from .result import COLUMNS, StretchResult, load
 
 CHECK_STRETCHES = (1.1, 1.2, 1.3)
 
@@ -60,23 +61,26 @@ class CurveSummary:
 def summarize(result: StretchResult, reference: experiment.Curve | None = None,
               lo: float = 1.1, hi: float = 1.33) -> CurveSummary:
     """Stresses at lambda = 1.1, 1.2, 1.3 and, with a reference curve, the relative errors
-    there and over the reference points with lo <= lambda <= min(hi, last model stretch)."""
-    sigma_at = {lam: float(result.stress_at(lam)) for lam in CHECK_STRETCHES}
+    there and over the reference points with lo <= lambda <= min(hi, last model stretch).
+    Increments with a non-finite stretch or stress are left out."""
+    ok = np.isfinite(result.lam) & np.isfinite(result.sigma)
+    lam, sigma = result.lam[ok], result.sigma[ok]
+    sigma_at = {x: float(np.interp(x, lam, sigma, left=np.nan, right=np.nan)) if len(lam)
+                else math.nan for x in CHECK_STRETCHES}
     err_at, mean_err, max_err, span = {}, math.nan, math.nan, (lo, hi)
-    if reference is not None:
-        err_at = {lam: float(experiment.relative_error(result.lam, result.sigma, reference,
-                                                       np.array([lam]))[0])
-                  for lam in CHECK_STRETCHES}
-        top = min(hi, float(result.lam.max()))
+    if reference is not None and len(lam):
+        err_at = {x: float(experiment.relative_error(lam, sigma, reference, np.array([x]))[0])
+                  for x in CHECK_STRETCHES}
+        top = min(hi, float(lam.max()))
         pts = reference.stretch[(reference.stretch >= lo) & (reference.stretch <= top)]
         if len(pts):
-            err = experiment.relative_error(result.lam, result.sigma, reference, pts)
+            err = experiment.relative_error(lam, sigma, reference, pts)
             mean_err, max_err = float(np.nanmean(np.abs(err))), float(np.nanmax(np.abs(err)))
         span = (lo, top)
     return CurveSummary(
         label=f"{result.direction} ({Path(result.out).name})", sigma_at=sigma_at,
-        lambda_max=float(result.lam.max()), lambda_lock=result.lambda_lock,
-        J_range=(float(result.J.min()), float(result.J.max())), error_at=err_at,
+        lambda_max=float(np.nanmax(result.lam)), lambda_lock=result.lambda_lock,
+        J_range=(float(np.nanmin(result.J)), float(np.nanmax(result.J))), error_at=err_at,
         error_range=span, mean_abs_error=mean_err, max_abs_error=max_err,
         converged=bool(np.all(result.converged == 1)), status=result.status)
 
@@ -135,6 +139,39 @@ def sample_figure(dump: str | Path, direction: str, path: str | Path) -> Path:
     return path
 
 
+def non_finite_rows(result: StretchResult) -> dict[str, list[int]]:
+    """{column: increments k} of the .dat columns that hold nan or inf (z_max of a model
+    without wlc bonds is nan by definition and left out)."""
+    bad = {}
+    for name, attr in COLUMNS.items():
+        if attr == "z_max" and not np.any(np.isfinite(result.z_max)):
+            continue
+        values = getattr(result, attr)
+        if values.dtype.kind == "f" and not np.all(np.isfinite(values)):
+            bad[name] = [int(k) for k in result.k[~np.isfinite(values)]]
+    return bad
+
+
+def _check_figure_path(path: str | Path) -> str | None:
+    """Why matplotlib could not write a figure to `path` (None if it can)."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    from matplotlib.backend_bases import FigureCanvasBase
+
+    path = Path(path)
+    ext = path.suffix.lstrip(".").lower()
+    if ext not in FigureCanvasBase.get_supported_filetypes():
+        return (f"{path}: unknown figure format '.{ext}' (use one of "
+                f"{', '.join(sorted(FigureCanvasBase.get_supported_filetypes()))})")
+    folder = path.parent if str(path.parent) else Path(".")
+    if not folder.is_dir():
+        return f"{path}: no folder {folder}"
+    if not os.access(folder, os.W_OK):
+        return f"{path}: the folder {folder} is not writable"
+    return None
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="tunica-stretch-report", description=__doc__.split(
         "\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -144,6 +181,11 @@ def main(argv: list[str] | None = None) -> int:
                              "table shipped with the package)")
     parser.add_argument("--png", default=None, help="figure path (default <first prefix>.png)")
     args = parser.parse_args(argv)
+    png = args.png or f"{args.prefix[0]}.png"
+    problem = _check_figure_path(png)
+    if problem:
+        print(f"ERROR: {problem}", file=sys.stderr)
+        return 2
     try:
         results = [load(p) for p in args.prefix]
         reference = experiment.reference_curve(args.experiment)
@@ -152,8 +194,16 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     for prefix, result in zip(args.prefix, results):
         if len(result) == 0:
-            print(f"ERROR: {prefix}.dat holds no increment yet", file=sys.stderr)
+            print(f"ERROR: {prefix}.dat holds no increment yet (status {result.status})",
+                  file=sys.stderr)
             return 2
+        for column, ks in non_finite_rows(result).items():
+            print(f"WARNING: {prefix}.dat: {column} is nan or inf at increment(s) k = "
+                  f"{', '.join(map(str, ks))}; those points are left out of the errors",
+                  file=sys.stderr)
+        if result.status not in ("finished", "locked", "ruptured"):
+            print(f"WARNING: {prefix}.dat: the run ended with status '{result.status}'",
+                  file=sys.stderr)
         result.to_csv(f"{prefix}.csv")
         print(f"wrote {prefix}.csv")
         # only the circumferential experiment exists: compare circumferential curves only
@@ -162,8 +212,8 @@ def main(argv: list[str] | None = None) -> int:
         dump = Path(f"{prefix}_final.dump")
         if dump.is_file():
             print(f"wrote {sample_figure(dump, result.direction, f'{prefix}_cells.png')}")
-    png = stress_stretch_figure(results, reference, args.png or f"{args.prefix[0]}.png")
-    print(f"wrote {png} (reference: {reference.label})")
+    written = stress_stretch_figure(results, reference, png)
+    print(f"wrote {written} (reference: {reference.label})")
     return 0
 
 

@@ -229,6 +229,11 @@ def load(out: str | os.PathLike) -> StretchResult:
     missing = [name for name in COLUMNS if name not in table.columns]
     if missing:
         raise formats.FormatError(f"{dat}: not a stretch table, no column(s) {', '.join(missing)}")
+    for name, attr in COLUMNS.items():
+        if attr in INT_COLUMNS and not np.all(np.isfinite(table[name])):
+            row = int(np.nonzero(~np.isfinite(table[name]))[0][0])
+            raise formats.FormatError(f"{dat}: column {name} of row {row + 1} is not a number "
+                                      f"({table[name][row]})")
     cols = {attr: (table[name].astype(np.int64) if attr in INT_COLUMNS else table[name])
             for name, attr in COLUMNS.items()}
     log = out.with_name(out.name + ".log")
