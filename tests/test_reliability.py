@@ -183,24 +183,34 @@ def test_ctrl_c_in_python_stops_the_run(tmp_path):
     assert not (tmp_path / "c.lock").exists()
 
 
-def test_sigterm_to_lmp_stops_the_simulation(tmp_path):
-    """kill -TERM of the lmp command (the wheel's Python launcher): the simulation it started
-    stops too, and the table says so"""
-    proc = subprocess.Popen([shutil.which("lmp"), "-in", str(DECK), "-log", "none", "-var",
-                             "out", str(tmp_path / "t"), "-var", "datadir", str(tmp_path / "data"),
-                             "-var", "length", "1200", "-var", "width", "800", "-var", "ftol",
-                             "1e-4", "-var", "dlambda", "0.01"], cwd=tmp_path,
-                            stdout=subprocess.PIPE, text=True)
+@pytest.mark.parametrize("how", [
+    "SIGTERM to lmp", "SIGINT to lmp", "Ctrl-C in the terminal",
+    pytest.param("SIGTERM to mpiexec -n 2", marks=pytest.mark.mpi)])
+def test_signals_stop_the_simulation(tmp_path, how):
+    """kill -TERM / -INT of the lmp command (the wheel's Python launcher), Ctrl-C (SIGINT to
+    the whole process group) and a batch system's SIGTERM to mpiexec: the simulation stops at
+    its next step, the table says so, nothing is left running, the exit status is 1"""
+    mpi = "mpiexec" in how
+    cmd = (["mpiexec", "-n", "2"] if mpi else []) + [
+        shutil.which("lmp"), "-in", str(DECK), "-log", "none", "-var", "out", str(tmp_path / "t"),
+        "-var", "datadir", str(tmp_path / "data"), "-var", "length", "1200", "-var", "width",
+        "800", "-var", "ftol", "1e-4", "-var", "dlambda", "0.01"]
+    proc = subprocess.Popen(cmd, cwd=tmp_path, stdout=subprocess.PIPE, text=True,
+                            start_new_session=True)
     for line in proc.stdout:
         if line.startswith("stretch circumferential k=2 "):
-            proc.send_signal(signal.SIGTERM)
+            if how == "Ctrl-C in the terminal":
+                os.killpg(proc.pid, signal.SIGINT)
+            else:
+                proc.send_signal(signal.SIGINT if "SIGINT" in how else signal.SIGTERM)
             break
-    proc.wait(timeout=60)
-    time.sleep(2)
+    proc.stdout.read()
+    assert proc.wait(timeout=60) == 1
     res = stretch.load(tmp_path / "t")
-    assert res.status == "interrupted"
+    assert res.status == "interrupted" and 3 <= len(res) < 40
     ps = subprocess.run(["ps", "-eo", "args"], capture_output=True, text=True).stdout
     assert str(tmp_path / "t") not in ps  # no simulation left running
+    assert not (tmp_path / "t.lock").exists()
 
 
 # ------------------------------------------------------------------ 5. resume

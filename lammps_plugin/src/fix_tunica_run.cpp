@@ -117,11 +117,23 @@ void finish_all_at_exit()
   }
 }
 
+// the first SIGINT or SIGTERM asks for a stop; the same signal again more than 2 s later ends
+// the process (a terminal's Ctrl-C reaches both the lmp launcher, which passes it on, and this
+// process: the copies arrive together and must not kill it)
+std::atomic<long> first_signal_s{0};
+
 void on_signal(int sig)
 {
-  stop_flag = 1;
-  // a second signal ends the process at once
-  signal(sig, SIG_DFL);
+  struct timespec now;
+  clock_gettime(CLOCK_MONOTONIC, &now);
+  const long first = first_signal_s.load();
+  if (first == 0) {
+    first_signal_s = (long) now.tv_sec + 1;    // +1: never 0
+    stop_flag = 1;
+  } else if ((long) now.tv_sec + 1 - first > 2) {
+    signal(sig, SIG_DFL);
+    raise(sig);
+  }
 }
 
 }    // namespace

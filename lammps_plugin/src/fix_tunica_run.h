@@ -43,7 +43,7 @@ namespace Tunica {
 bool stop_requested();
 // the same, reduced over the ranks of `lmp`
 int stop_requested_anywhere(LAMMPS_NS::LAMMPS *lmp);
-// SIGINT and SIGTERM request a stop (a second one ends the process); not inside Python
+// SIGINT and SIGTERM request a stop (one more, 2 s later, ends the process); not inside Python
 void install_signal_handlers();
 // lock PREFIX for the run of `lmp` (rank 0; stops with an ERROR when another process holds it)
 void acquire_output(LAMMPS_NS::LAMMPS *lmp, const std::string &prefix);

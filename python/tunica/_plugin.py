@@ -21,11 +21,37 @@ def plugin_dir() -> str:
 
 def launcher_plugin_dir() -> str:
     """The ``lammps.plugins`` entry point: called by the ``lmp`` launcher of the LAMMPS wheel
-    (a Python process that starts the LAMMPS executable as its child) before it starts it. It
-    records the launcher's pid, so that the plugin in the child stops the run when the launcher
-    is killed (tunica_plugin.cpp, follow_the_launcher)."""
+    (a Python process that starts the LAMMPS executable as its child) before it starts it.
+
+    It records the launcher's pid, so that the plugin in the child stops the run when the
+    launcher is killed (tunica_plugin.cpp, follow_the_launcher), and makes the launcher pass
+    SIGINT and SIGTERM on to the child instead of dying (or killing it) at once: the child
+    then stops at its next step, writes its status, and the launcher exits with its status.
+    """
+    import signal
+
     os.environ["TUNICA_LAUNCHER_PID"] = str(os.getpid())
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, _forward_to_children)
     return plugin_dir()
+
+
+def _forward_to_children(signum, frame) -> None:  # noqa: ARG001 (signal handler signature)
+    """Send `signum` to the child processes of this process (the LAMMPS executable)."""
+    me = os.getpid()
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat") as f:
+                ppid = int(f.read().rsplit(")", 1)[1].split()[1])
+        except (OSError, ValueError, IndexError):
+            continue
+        if ppid == me:
+            try:
+                os.kill(int(entry), signum)
+            except OSError:
+                pass
 
 
 def plugin_path() -> Path:
