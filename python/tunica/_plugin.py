@@ -29,10 +29,16 @@ def launcher_plugin_dir() -> str:
     then stops at its next step, writes its status, and the launcher exits with its status.
     """
     import signal
+    import sys
+    import threading
 
-    os.environ["TUNICA_LAUNCHER_PID"] = str(os.getpid())
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, _forward_to_children)
+    # `import lammps` calls the entry points too, in any Python process: only the launcher
+    # (the console script lmp) is changed
+    launcher = os.path.basename(sys.argv[0] if sys.argv else "") in ("lmp", "lmp.exe")
+    if launcher and threading.current_thread() is threading.main_thread():
+        os.environ["TUNICA_LAUNCHER_PID"] = str(os.getpid())
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, _forward_to_children)
     return plugin_dir()
 
 
