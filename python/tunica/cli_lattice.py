@@ -42,6 +42,8 @@ def _parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="geometry", required=True, metavar="strip|ring|tube")
     strip = sub.add_parser("strip", parents=[common], help="flat strip (length 7210 um)")
     strip.add_argument("--width", type=float, help="circumferential width [um] (2810)")
+    strip.add_argument("--periodic", choices=("x", "y"), default=None,
+                       help="periodic along this axis (the representative sample)")
     ring = sub.add_parser("ring", parents=[common, bent], help="ring or segment (length 320 um)")
     ring.add_argument("--angle", type=float, help="angular extent [deg] (360)")
     ring.add_argument("--no-cut", dest="cut", action="store_false", default=None,

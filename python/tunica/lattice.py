@@ -295,7 +295,8 @@ def _centre_bbox(positions: np.ndarray, axes: list[int]) -> np.ndarray:
 # --------------------------------------------------------------------------------------------
 # bonds
 # --------------------------------------------------------------------------------------------
-def find_bonds(positions: np.ndarray, radius: np.ndarray | float, tol: float) -> np.ndarray:
+def find_bonds(positions: np.ndarray, radius: np.ndarray | float, tol: float,
+               period: np.ndarray | None = None) -> np.ndarray:
     """Pairs of touching cells.
 
     Parameters
@@ -306,6 +307,9 @@ def find_bonds(positions: np.ndarray, radius: np.ndarray | float, tol: float) ->
         Cell radii [um].
     tol : float
         Relative tolerance: a pair is bonded if its centre distance is <= (Ri + Rj)(1 + tol).
+    period : (3,) float array, optional
+        Periodic box lengths, 0 for a non-periodic axis: pairs across a periodic boundary count
+        (minimum image).
 
     Returns
     -------
@@ -317,9 +321,21 @@ def find_bonds(positions: np.ndarray, radius: np.ndarray | float, tol: float) ->
     if len(positions) < 2:
         return np.zeros((0, 2), dtype=np.int64)
     reach = 2.0 * radius.max() * (1.0 + tol)
-    pairs = cKDTree(positions).query_pairs(reach, output_type="ndarray").astype(np.int64)
+    period = np.zeros(3) if period is None else np.asarray(period, dtype=float)
+    if np.any(period > 0):
+        # the tree wraps every axis: the non-periodic ones get a period far beyond the sample
+        span = np.ptp(positions, axis=0) + 4.0 * reach
+        box = np.where(period > 0, period, 1e3 * span.max())
+        lo = positions.min(axis=0)
+        tree = cKDTree(np.mod(positions - lo, box), boxsize=box)
+    else:
+        tree = cKDTree(positions)
+    pairs = tree.query_pairs(reach, output_type="ndarray").astype(np.int64)
     pairs = np.sort(pairs.reshape(-1, 2), axis=1)
-    dist = np.linalg.norm(positions[pairs[:, 0]] - positions[pairs[:, 1]], axis=1)
+    delta = positions[pairs[:, 0]] - positions[pairs[:, 1]]
+    periodic = period > 0
+    delta[:, periodic] -= period[periodic] * np.round(delta[:, periodic] / period[periodic])
+    dist = np.linalg.norm(delta, axis=1)
     pairs = pairs[dist <= (radius[pairs[:, 0]] + radius[pairs[:, 1]]) * (1.0 + tol)]
     return pairs[np.lexsort((pairs[:, 1], pairs[:, 0]))]
 
@@ -395,7 +411,7 @@ def bulk_mask(lattice: Lattice, margin: float | None = None) -> np.ndarray:
 # --------------------------------------------------------------------------------------------
 def hcp_strip(length: float = 7210.0, width: float = 2810.0, thickness: float = 320.0,
               radius: float = 36.0, pad: float = DEFAULT_PAD,
-              max_cells: int | None = None) -> Lattice:
+              max_cells: int | None = None, periodic: str | None = None) -> Lattice:
     """Flat HCP strip: x axial (length), y circumferential (width), z radial (thickness).
 
     Every cell lies fully inside length x width x thickness: the layer count n is the largest
@@ -418,11 +434,22 @@ def hcp_strip(length: float = 7210.0, width: float = 2810.0, thickness: float = 
     max_cells : int, optional
         Refuse (ValueError, with the memory estimate) a sample of more cells than this
         (default ``MAX_CELLS``), before anything is allocated.
+    periodic : {None, "x", "y"}
+        An axis along which the strip is periodic (the representative sample of the stretch
+        tests: a slice of an infinitely wide strip). Along x the lattice has an even number of
+        rows, round(length / (2 sqrt(3) R)) x 2 (at least 2), and the box length is that
+        number x sqrt(3) R; along y every row holds round(width / 2R) cells (at least 2) and
+        the box is that number x 2R. Bonds cross the periodic boundary; the box is exact along
+        the periodic axis, padded along the others.
 
     Returns
     -------
     Lattice
     """
+    if periodic not in (None, "x", "y"):
+        raise ValueError(f"periodic = {periodic!r} must be None, 'x' or 'y'")
+    if periodic is not None:
+        return _periodic_strip(periodic, length, width, thickness, radius, pad, max_cells)
     length = _check_positive("length", length)
     width = _check_positive("width", width)
     thickness = _check_positive("thickness", thickness)
@@ -443,6 +470,48 @@ def hcp_strip(length: float = 7210.0, width: float = 2810.0, thickness: float = 
                    tol=STRIP_TOL,
                    params=dict(length=length, width=width, thickness=thickness, radius=radius,
                                pad=pad))
+
+
+def _periodic_strip(axis: str, length: float, width: float, thickness: float, radius: float,
+                    pad: float, max_cells: int | None) -> Lattice:
+    """hcp_strip(periodic=axis): see there."""
+    length = _check_positive("length", length)
+    width = _check_positive("width", width)
+    thickness = _check_positive("thickness", thickness)
+    radius = _check_positive("radius", radius)
+    pad = _check_range("pad", pad, 0.0, math.inf)
+    _check_size(thickness / layer_spacing(radius) * length / row_spacing(radius)
+                * width / (2 * radius), max_cells)
+    n_layers = _n_layers(thickness, radius)
+    d, hx = 2.0 * radius, row_spacing(radius)
+    if axis == "x":
+        n_rows = max(2, 2 * round(length / (2.0 * hx)))
+        _check_length("width", width, radius, 3.0 * radius)
+        u_hi = np.full(n_layers, width / d - 0.5)
+        x, u, k = _planar_sites((n_rows + 2) * hx + d, radius, np.full(n_layers, 0.5), u_hi)
+        row = np.rint((x - radius - (k % 2) * radius / math.sqrt(3.0)) / hx).astype(np.int64)
+        keep = row < n_rows
+        x, u, k = x[keep], u[keep], k[keep]
+        period = np.array([n_rows * hx, 0.0, 0.0])
+    else:
+        n_cells = max(2, round(width / d))
+        _check_length("length", length, radius, 2.0 * radius + radius / math.sqrt(3.0))
+        x, u, k = _planar_sites(length, radius, np.zeros(n_layers),
+                                np.full(n_layers, n_cells - 0.5))
+        period = np.array([0.0, n_cells * d, 0.0])
+    pos = np.column_stack([x, u * d, k * layer_spacing(radius)])
+    pos = _centre_bbox(pos, [a for a in range(3) if period[a] == 0.0])
+    radii = np.full(len(pos), radius)
+    box = _box(pos, radii, pad)
+    p = 0 if axis == "x" else 1
+    # the box along the periodic axis: its period, around the sites (which span less)
+    centre = 0.5 * (pos[:, p].min() + pos[:, p].max())
+    box[p] = [centre - 0.5 * period[p], centre + 0.5 * period[p]]
+    return Lattice(positions=pos, radius=radii, layer=k,
+                   bonds=find_bonds(pos, radii, STRIP_TOL, period), box=box, geometry="strip",
+                   n_layers=n_layers, tol=STRIP_TOL,
+                   params=dict(length=length, width=width, thickness=thickness, radius=radius,
+                               pad=pad, periodic=axis))
 
 
 def ring(inner_radius: float = 1400.0, thickness: float = 320.0, length: float = 320.0,

@@ -1,0 +1,323 @@
+"""Calibration of the wmlc + neo-Hookean parameters against stress-stretch curves (paper sections
+4.1-4.2: how Table 3 was made), and the sensitivity of the curves to each parameter (Fig. 8).
+
+A model curve is one uniaxial stretch test (:mod:`tunica.scenes.stretch`) with the chosen
+parameters as deck variables, by default on the representative sample (``sample
+representative``: the paper sample made short across the pull, which keeps its stresses, see
+the README). Every evaluation is kept in a cache folder (its stretch run's table, under a name
+made from the settings), so a fit that is interrupted and started again replays what it has and
+goes on where it stopped.
+
+Residuals: for each target curve (direction, data) and each data point with lo <= lambda <= hi,
+``log(sigma_model / sigma_data)``, divided by the square root of the number of points of that
+curve (so each curve weighs the same). The model is interpolated linearly between its
+increments. A model that locks before a data point (its most stretched bond reaches zcont, where
+the wlc law ends) cannot carry that stretch: its stress there is taken as growing e-fold per
+``dlambda`` past the locking stretch, ``sigma_lock exp((lambda - lambda_lock) / dlambda)``, with
+lambda_lock and sigma_lock interpolated where z_max crosses zcont. The penalty is continuous in
+the parameters and grows with the distance to the lock, so the fit is pushed to reach the data
+rather than ignoring the points it cannot reach.
+
+Parameters are fitted in log space (they are positive); bounds are given in the parameters'
+own units. The uncertainties are those of a least-squares fit with the residuals' scatter as
+the noise: covariance = s^2 (J^T J)^-1 in log space, s^2 = 2 cost / (m - n), carried to relative
+standard errors of the parameters.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Sequence
+
+import numpy as np
+
+from . import decks, experiment, models
+from .scenes import stretch
+
+#: the six parameters of the calibrated model (paper Table 3), deck variables of its model file
+PARAMETERS = ("lmax_c", "lmax_x", "kBT_c", "kBT_x", "C_c", "C_x")
+BASE_MODEL = "table3_wmlc_neohookean"
+#: default bounds [deck units]: lmax above the relaxed bond length ratio, the others positive
+DEFAULT_BOUNDS = {"lmax_c": (1.02, 2.0), "lmax_x": (1.02, 2.0), "kBT_c": (1e2, 1e7),
+                  "kBT_x": (1e1, 1e7), "C_c": (1e-3, 1e3), "C_x": (1e-4, 1e3)}
+
+
+@dataclass
+class Target:
+    """A curve to fit: a pull direction and its stress-stretch data."""
+
+    direction: str
+    curve: experiment.Curve
+    weight: float = 1.0
+
+
+@dataclass
+class Evaluation:
+    """One model curve: the settings and the stretch run's result."""
+
+    direction: str
+    values: dict[str, float]
+    result: stretch.StretchResult
+    cached: bool
+    wall: float
+
+
+class Model:
+    """Model curves of a stretch test with some deck variables set, cached on disk.
+
+    Parameters
+    ----------
+    cache : path
+        Folder of the evaluations (stretch runs); made if missing.
+    base : dict
+        Deck variables of every run (sample, model, ftol, ...); the default is the
+        representative sample with the Table 3 model.
+    progress : callable, optional
+        Called with each Evaluation.
+    nprocs : int
+        MPI ranks of each run.
+    """
+
+    def __init__(self, cache: str | os.PathLike, base: dict[str, Any] | None = None,
+                 progress: Callable[[Evaluation], None] | None = None, nprocs: int = 1):
+        self.cache = Path(cache)
+        self.cache.mkdir(parents=True, exist_ok=True)
+        self.base = {"sample": "representative", "model": BASE_MODEL, "final_dump": False,
+                     "restart_every": 0, **(base or {})}
+        self.progress = progress
+        self.nprocs = nprocs
+        self.evaluations: list[Evaluation] = []
+
+    def key(self, direction: str, values: dict[str, float]) -> str:
+        """The cache name of a run: direction and a hash of every setting."""
+        settings = {"direction": direction, **{k: decks.format_value(v) for k, v in
+                                               sorted({**self.base, **values}.items())}}
+        digest = hashlib.sha1(json.dumps(settings, sort_keys=True).encode()).hexdigest()[:16]
+        return f"{direction}_{digest}"
+
+    def curve(self, direction: str, values: dict[str, float]) -> stretch.StretchResult:
+        """The stretch curve with these deck variables (from the cache if it has it)."""
+        out = self.cache / self.key(direction, values)
+        t0 = time.perf_counter()
+        done = out.with_name(out.name + ".dat")
+        cached = False
+        if done.is_file():
+            result = stretch.load(out)
+            cached = result.status in ("finished", "locked", "not_converged", "overstretched")
+        if not cached:
+            result = stretch.run(direction, progress=False, nprocs=self.nprocs, out=str(out),
+                                 datadir=str(self.cache / "data"), **{**self.base, **values})
+            (out.parent / f"{out.name}.json").write_text(json.dumps(
+                {"direction": direction, **{k: decks.format_value(v) for k, v in
+                                            {**self.base, **values}.items()}}, indent=1))
+        ev = Evaluation(direction, dict(values), result, cached, time.perf_counter() - t0)
+        self.evaluations.append(ev)
+        if self.progress is not None:
+            self.progress(ev)
+        return result
+
+
+def model_stress(result: stretch.StretchResult, stretches: np.ndarray) -> np.ndarray:
+    """The model's Cauchy stress [kPa] at `stretches`, with the locking penalty past the
+    locking stretch (see the module's description); nan below the first increment."""
+    lam, sig = result.lam, result.sigma
+    ok = np.isfinite(lam) & np.isfinite(sig) & (result.converged == 1)
+    lam, sig = lam[ok], sig[ok]
+    lock = result.lambda_lock
+    if math.isfinite(lock):
+        keep = lam < lock
+        sig_lock = float(np.interp(lock, result.lam, result.sigma))
+        lam, sig = np.append(lam[keep], lock), np.append(sig[keep], sig_lock)
+    stretches = np.asarray(stretches, float)
+    out = np.interp(stretches, lam, sig, left=np.nan, right=np.nan)
+    beyond = stretches > lam[-1]
+    if np.any(beyond):
+        dlam = _dlambda(result)
+        out[beyond] = sig[-1] * np.exp((stretches[beyond] - lam[-1]) / dlam)
+    return out
+
+
+def _dlambda(result: stretch.StretchResult) -> float:
+    steps = np.diff(result.lam)
+    return float(steps[steps > 0].min()) if np.any(steps > 0) else 0.02
+
+
+def residuals(model: Model, names: Sequence[str], log_values: np.ndarray,
+              targets: Sequence[Target], lo: float, hi: float) -> np.ndarray:
+    """The fit's residuals for parameters exp(log_values) (see the module's description)."""
+    values = dict(zip(names, np.exp(log_values)))
+    out = []
+    for t in targets:
+        pts = (t.curve.stretch >= lo) & (t.curve.stretch <= hi)
+        lam, data = t.curve.stretch[pts], t.curve.stress_kpa[pts]
+        sigma = model_stress(model.curve(t.direction, values), lam)
+        if not np.all(np.isfinite(sigma) & (sigma > 0)):
+            raise ValueError(f"{t.direction} model curve with {values} has no positive stress "
+                             f"at every data stretch in [{lo}, {hi}]")
+        out.append(t.weight * np.log(sigma / data) / math.sqrt(len(lam)))
+    return np.concatenate(out)
+
+
+@dataclass
+class FitResult:
+    """The outcome of :func:`calibrate` (parameters in deck units)."""
+
+    names: list[str]
+    values: dict[str, float]
+    start: dict[str, float]
+    fixed: dict[str, float]
+    relative_stderr: dict[str, float]
+    correlation: list[list[float]]
+    singular_values: list[float]
+    cost: float
+    residuals: list[float]
+    n_evaluations: int
+    n_cached: int
+    wall_s: float
+    success: bool
+    message: str
+    lo: float
+    hi: float
+    targets: list[str] = field(default_factory=list)
+
+    def to_json(self, path: str | os.PathLike) -> None:
+        Path(path).write_text(json.dumps(asdict(self), indent=1) + "\n")
+
+
+def covariance_summary(jac: np.ndarray, res: np.ndarray) -> tuple[np.ndarray, np.ndarray,
+                                                                  np.ndarray]:
+    """Relative standard errors, correlation matrix and singular values of the Jacobian of
+    log-space residuals (nan where J^T J is singular)."""
+    m, n = jac.shape
+    sv = np.linalg.svd(jac, compute_uv=False)
+    dof = max(m - n, 1)
+    s2 = float(res @ res) / dof
+    try:
+        cov = s2 * np.linalg.inv(jac.T @ jac)
+    except np.linalg.LinAlgError:
+        return np.full(n, np.nan), np.full((n, n), np.nan), sv
+    sd = np.sqrt(np.clip(np.diag(cov), 0.0, None))
+    corr = cov / np.outer(sd, sd)
+    # log-space standard error sd -> relative error of the parameter (small sd: ~ sd)
+    return np.expm1(sd), corr, sv
+
+
+def calibrate(names: Sequence[str], targets: Sequence[Target] | None = None,
+              start: dict[str, float] | None = None,
+              bounds: dict[str, tuple[float, float]] | None = None,
+              fixed: dict[str, float] | None = None, lo: float = 1.1, hi: float = 1.33,
+              cache: str | os.PathLike = "results/calibration/cache",
+              base: dict[str, Any] | None = None, progress: bool | Callable = True,
+              diff_step: float = 1e-3, max_nfev: int = 200, nprocs: int = 1) -> FitResult:
+    """Fit a subset `names` of PARAMETERS to the target curves by least squares
+    (scipy.optimize.least_squares, trust region reflective, in log space).
+
+    Parameters
+    ----------
+    names : sequence of str
+        The parameters to fit (the others keep their Table 3 values, or `fixed`).
+    targets : sequence of Target, optional
+        Default: the human circumferential table shipped with the package.
+    start : dict, optional
+        Start values [deck units]; default Table 3.
+    bounds : dict, optional
+        {name: (low, high)} [deck units]; default DEFAULT_BOUNDS.
+    fixed : dict, optional
+        Values of parameters that are not fitted (default Table 3's).
+    lo, hi : float
+        The stretch range of the data that enters the fit.
+    cache : path
+        Folder of the evaluations (a fit started again reuses them).
+    base : dict, optional
+        Deck variables of every run (default: representative sample, Table 3 model file).
+    progress : bool or callable
+        True: one line per evaluation; a callable gets each Evaluation.
+    diff_step : float
+        Relative step of the finite-difference Jacobian in log space (1e-3: well above the
+        minimiser's noise in the stresses, ~1e-6).
+    max_nfev : int
+        Largest number of Jacobian-free evaluations of least_squares.
+    nprocs : int
+        MPI ranks of each stretch run.
+    """
+    from scipy.optimize import least_squares
+
+    names = list(names)
+    unknown = [n for n in names if n not in PARAMETERS]
+    if unknown or not names or len(set(names)) != len(names):
+        raise ValueError(f"names = {names!r}: give distinct parameters out of {PARAMETERS}")
+    table3 = models.parameters(BASE_MODEL)
+    start = {n: float(table3[n]) for n in names} | dict(start or {})
+    bounds = {**DEFAULT_BOUNDS, **(bounds or {})}
+    fixed = dict(fixed or {})
+    for n in names:
+        low, high = bounds[n]
+        if not (0 < low < start[n] < high):
+            raise ValueError(f"start {n} = {start[n]} must lie inside its bounds ({low}, {high})")
+    if targets is None:
+        targets = [Target("circumferential", experiment.reference_curve())]
+    t0 = time.perf_counter()
+
+    def report(ev: Evaluation) -> None:
+        if callable(progress):
+            progress(ev)
+        elif progress:
+            vals = ", ".join(f"{k} {v:.6g}" for k, v in ev.values.items() if k in names)
+            print(f"  eval {len(model.evaluations):3d} {ev.direction[:5]} {vals}: "
+                  f"{ev.result.status} at {ev.result.lam[-1]:.3f}, "
+                  f"{'cached' if ev.cached else f'{ev.wall:.1f} s'}", flush=True)
+
+    model = Model(cache, base, report, nprocs)
+    fixed_names = [f for f in fixed if f not in names]
+    log_fixed = np.log([fixed[f] for f in fixed_names])
+
+    def fun(x: np.ndarray) -> np.ndarray:
+        return residuals(model, names + fixed_names, np.concatenate([x, log_fixed]), targets,
+                         lo, hi)
+
+    x0 = np.log([start[n] for n in names])
+    lb = np.log([bounds[n][0] for n in names])
+    ub = np.log([bounds[n][1] for n in names])
+    sol = least_squares(fun, x0, bounds=(lb, ub), diff_step=diff_step, method="trf",
+                        x_scale=1.0, max_nfev=max_nfev)
+    rel, corr, sv = covariance_summary(sol.jac, sol.fun)
+    return FitResult(
+        names=names, values={n: float(v) for n, v in zip(names, np.exp(sol.x))},
+        start=start, fixed=fixed, relative_stderr={n: float(r) for n, r in zip(names, rel)},
+        correlation=corr.tolist(), singular_values=sv.tolist(), cost=float(sol.cost),
+        residuals=sol.fun.tolist(), n_evaluations=len(model.evaluations),
+        n_cached=sum(ev.cached for ev in model.evaluations),
+        wall_s=time.perf_counter() - t0, success=bool(sol.success), message=str(sol.message),
+        lo=lo, hi=hi, targets=[t.direction for t in targets])
+
+
+def write_model(values: dict[str, float], path: str | os.PathLike, note: str = "",
+                base: str = BASE_MODEL) -> Path:
+    """A model file usable with ``-var model PATH``: the base model file with the defaults of
+    the given parameters replaced (and a note at its top)."""
+    src = models.path(base).read_text().splitlines()
+    out, seen = [], set()
+    for line in src:
+        words = line.split()
+        if words[:2] == ["tunica", "param"] and len(words) > 3 and words[2] in values:
+            name = words[2]
+            rest = line.split(None, 4)[4]
+            line = f"tunica param {name} {values[name]!r} {rest}"
+            seen.add(name)
+        out.append(line)
+    missing = set(values) - seen
+    if missing:
+        raise ValueError(f"{base}: no declarations of {sorted(missing)}")
+    header = [f"# Calibrated model (tunica.calibration), from {base}.in: "
+              + ", ".join(f"{k} = {v:.6g}" for k, v in values.items())]
+    if note:
+        header += [f"# {ln}" for ln in note.splitlines()]
+    path = Path(path)
+    path.write_text("\n".join(header + out) + "\n")
+    return path

@@ -1,0 +1,78 @@
+"""Calibration (tunica.calibration) on a tiny representative sample: a synthetic curve made by
+the model itself is recovered from perturbed starts, the locking penalty is continuous and
+grows, the written model file is what the decks run, and an interrupted fit resumes from its
+cache."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from tunica import calibration, experiment, models
+from tunica.scenes import stretch
+
+# the representative circumferential slice on two layers: ~300 cells, under a second a curve
+TINY = {"sample": "representative", "thickness": 150, "ftol": 0.01, "dlambda": 0.02}
+T3 = models.parameters("table3_wmlc_neohookean")
+
+
+@pytest.fixture(scope="module")
+def cache(tmp_path_factory):
+    return tmp_path_factory.mktemp("calibration")
+
+
+@pytest.fixture(scope="module")
+def truth(cache):
+    """the Table 3 curve of the tiny sample, as data"""
+    model = calibration.Model(cache / "truth", TINY)
+    res = model.curve("circumferential", {})
+    assert res.status == "locked"
+    keep = (res.lam > 1.0) & (res.lam < res.lambda_lock)
+    return experiment.Curve(res.lam[keep], res.sigma[keep], "synthetic")
+
+
+def test_recovers_the_parameters_of_a_synthetic_curve(cache, truth):
+    start = {"kBT_c": 1.15 * T3["kBT_c"], "C_c": 0.85 * T3["C_c"]}
+    fit = calibration.calibrate(["kBT_c", "C_c"], [calibration.Target("circumferential", truth)],
+                                start=start, lo=1.02, hi=float(truth.stretch.max()),
+                                cache=cache / "fit", base=TINY, progress=False)
+    assert fit.success
+    for name in ("kBT_c", "C_c"):
+        assert fit.values[name] == pytest.approx(T3[name], rel=0.02), name
+    assert fit.cost < 1e-6
+    assert len(fit.correlation) == 2 and len(fit.singular_values) == 2
+    # a second identical fit replays its cache
+    again = calibration.calibrate(["kBT_c", "C_c"], [calibration.Target("circumferential", truth)],
+                                  start=start, lo=1.02, hi=float(truth.stretch.max()),
+                                  cache=cache / "fit", base=TINY, progress=False)
+    assert again.n_cached == again.n_evaluations and again.values == fit.values
+
+
+def test_locking_penalty_is_continuous_and_grows(cache):
+    res = calibration.Model(cache / "truth", TINY).curve("circumferential", {})
+    lock = res.lambda_lock
+    lam = np.array([lock - 1e-6, lock + 1e-6, lock + 0.02, lock + 0.04])
+    sigma = calibration.model_stress(res, lam)
+    assert sigma[1] == pytest.approx(sigma[0], rel=1e-4)
+    assert sigma[2] == pytest.approx(math.e * sigma[1], rel=1e-3)  # e-fold per dlambda
+    assert sigma[3] > sigma[2] > sigma[1]
+
+
+def test_written_model_file_runs_the_fitted_values(cache, tmp_path):
+    values = {"kBT_c": 1.1 * T3["kBT_c"], "lmax_c": 1.29}
+    path = calibration.write_model(values, tmp_path / "fit_model.in", note="test")
+    assert models.parameters(str(path))["kBT_c"] == pytest.approx(values["kBT_c"], rel=1e-15)
+    by_file = stretch.run(progress=False, model=str(path), out=str(tmp_path / "f"),
+                          datadir=str(cache / "data"), **{**TINY, "lambda_max": 1.1})
+    by_vars = stretch.run(progress=False, out=str(tmp_path / "v"), datadir=str(cache / "data"),
+                          **{**TINY, "lambda_max": 1.1}, **values)
+    np.testing.assert_allclose(by_file.sigma, by_vars.sigma, rtol=1e-12)
+
+
+def test_bad_requests_are_refused():
+    with pytest.raises(ValueError, match="give distinct parameters"):
+        calibration.calibrate(["kBT"], progress=False)
+    with pytest.raises(ValueError, match="must lie inside its bounds"):
+        calibration.calibrate(["C_c"], start={"C_c": 1e6}, progress=False)
