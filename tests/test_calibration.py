@@ -76,3 +76,33 @@ def test_bad_requests_are_refused():
         calibration.calibrate(["kBT"], progress=False)
     with pytest.raises(ValueError, match="must lie inside its bounds"):
         calibration.calibrate(["C_c"], start={"C_c": 1e6}, progress=False)
+
+
+def _fake_curve(lam: np.ndarray, sigma: np.ndarray) -> stretch.StretchResult:
+    n = len(lam)
+    cols = {f: np.zeros(n) for f in stretch.StretchResult.__dataclass_fields__
+            if f not in ("relax_criterion", "status", "zstop", "zcont", "header", "out")}
+    cols.update(lam=lam, sigma=sigma, converged=np.ones(n, int))
+    return stretch.StretchResult(**cols)
+
+
+def test_log_derivatives_of_a_power_law():
+    """sigma = p^k lambda^2 has d ln(sigma) / d ln(p) = k exactly, whatever the step"""
+    lam = np.linspace(1.0, 1.3, 31)
+    k, p = 2.5, 3.0
+    curves = {("circumferential", "kBT_c", r): _fake_curve(lam, (p * (1 + r)) ** k * lam ** 2)
+              for r in (-0.2, -0.1, 0.1, 0.2)}
+    d = calibration.log_derivatives(curves, at=(1.1, 1.2, 1.35))
+    assert d[("circumferential", "kBT_c")][:2] == pytest.approx([k, k], rel=1e-12)
+    assert math.isnan(d[("circumferential", "kBT_c")][2])  # beyond the curve
+
+
+def test_sensitivity_signs_on_the_tiny_sample(cache):
+    """stiffer parameters give higher stress: kBT_c up raises sigma, lmax_c up lowers it"""
+    model = calibration.Model(cache / "truth", TINY)
+    curves = calibration.sensitivity(model, ("circumferential",),
+                                     {"kBT_c": (-0.1, 0.1), "lmax_c": (-0.01, 0.01)})
+    assert len(curves) == 5
+    d = calibration.log_derivatives(curves, at=(1.1,))
+    assert d[("circumferential", "kBT_c")][0] > 0.3
+    assert d[("circumferential", "lmax_c")][0] < -1.0

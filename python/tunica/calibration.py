@@ -321,3 +321,57 @@ def write_model(values: dict[str, float], path: str | os.PathLike, note: str = "
     path = Path(path)
     path.write_text("\n".join(header + out) + "\n")
     return path
+
+
+# --------------------------------------------------------------------------------------------
+# sensitivity (paper Fig. 8)
+# --------------------------------------------------------------------------------------------
+#: the paper's variations: lmax by 1 % steps, the others by 10 % steps (relative changes)
+DEFAULT_VARIATIONS = {n: ((-0.02, -0.01, 0.01, 0.02) if n.startswith("lmax")
+                          else (-0.2, -0.1, 0.1, 0.2)) for n in PARAMETERS}
+
+
+def sensitivity(model: Model, directions: Sequence[str] = stretch.DIRECTIONS,
+                variations: dict[str, Sequence[float]] | None = None,
+                values: dict[str, float] | None = None
+                ) -> dict[tuple[str, str, float], stretch.StretchResult]:
+    """Stretch curves with one parameter changed at a time.
+
+    Returns {(direction, name, relative change): result}, with (direction, "", 0.0) the
+    unchanged curve; `values` are the unchanged parameters (default Table 3).
+    """
+    variations = DEFAULT_VARIATIONS if variations is None else variations
+    base = dict(values or {n: models.parameters(BASE_MODEL)[n] for n in PARAMETERS})
+    out = {}
+    for direction in directions:
+        out[(direction, "", 0.0)] = model.curve(direction, base)
+        for name, changes in variations.items():
+            for rel in changes:
+                out[(direction, name, rel)] = model.curve(direction,
+                                                          {**base, name: base[name] * (1 + rel)})
+    return out
+
+
+def log_derivatives(curves: dict[tuple[str, str, float], stretch.StretchResult],
+                    at: Sequence[float] = (1.1, 1.2, 1.25)) -> dict[tuple[str, str], np.ndarray]:
+    """d ln(sigma) / d ln(p) at the stretches `at`, by central differences over the smallest
+    symmetric pair of variations of each parameter (nan where a curve does not reach)."""
+    at = np.asarray(at, float)
+    out = {}
+    names = sorted({k[1] for k in curves if k[1]})
+    for direction in sorted({k[0] for k in curves}):
+        for name in names:
+            rels = sorted(r for d, n, r in curves if d == direction and n == name and r > 0)
+            if not rels or (direction, name, -rels[0]) not in curves:
+                continue
+            h = rels[0]
+            up = model_curve_at(curves[(direction, name, h)], at)
+            down = model_curve_at(curves[(direction, name, -h)], at)
+            out[(direction, name)] = (np.log(up) - np.log(down)) / (np.log1p(h) - np.log1p(-h))
+    return out
+
+
+def model_curve_at(result: stretch.StretchResult, at: np.ndarray) -> np.ndarray:
+    """sigma at `at`, interpolated between converged increments (nan beyond the lock)."""
+    ok = result.converged == 1
+    return np.interp(at, result.lam[ok], result.sigma[ok], left=np.nan, right=np.nan)

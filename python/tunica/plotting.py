@@ -81,3 +81,42 @@ def plot_sample(positions: np.ndarray, values: np.ndarray, ax=None, plane: str =
     ax.set_ylabel(f"{plane[1]} [um]")
     ax.get_figure().colorbar(sc, ax=ax, label=label, shrink=0.8)
     return ax
+
+
+def sensitivity_panels(curves: dict, directions: Sequence[str] = ("circumferential", "axial"),
+                       names: Sequence[str] = ("lmax_c", "lmax_x", "kBT_c", "kBT_x", "C_c",
+                                               "C_x")):
+    """Paper Fig. 8: one panel per parameter and direction, the curves of its variations
+    around the unchanged one. `curves` as tunica.calibration.sensitivity returns them
+    ({(direction, name, relative change): StretchResult}). Returns (figure, axes)."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(len(directions), len(names), figsize=(2.6 * len(names),
+                                                                    2.4 * len(directions)),
+                             sharex=True, layout="constrained", squeeze=False)
+    cmap = plt.get_cmap("coolwarm")
+    for r, direction in enumerate(directions):
+        base = curves.get((direction, "", 0.0))
+        for c, name in enumerate(names):
+            ax = axes[r][c]
+            rels = sorted(k[2] for k in curves if k[0] == direction and k[1] == name)
+            for rel in rels:
+                res = curves[(direction, name, rel)]
+                ax.plot(res.lam, res.sigma, color=cmap(0.5 + rel / (2 * max(map(abs, rels)))),
+                        lw=1, label=f"{100 * rel:+.0f} %")
+            if base is not None:
+                ax.plot(base.lam, base.sigma, color="k", lw=1.5, label="Table 3")
+            ax.set_title(f"{name}, {direction[:4]}.", fontsize=8)
+            ax.set_yscale("log")
+            ax.grid(alpha=0.3)
+            ax.tick_params(labelsize=7)
+            if c == 0:
+                ax.set_ylabel("sigma [kPa]", fontsize=8)
+            if r == len(directions) - 1:
+                ax.set_xlabel("stretch", fontsize=8)
+            if r == 0:
+                ax.legend(fontsize=6)
+    return fig, axes

@@ -100,6 +100,15 @@ class StretchResult:
         return ""
 
     @property
+    def cells(self) -> int:
+        """The number of cells of the sample (from the header; 0 if unknown)."""
+        for line in self.header:
+            m = re.search(r"\((\d+) cells\)", line)
+            if m:
+                return int(m.group(1))
+        return 0
+
+    @property
     def model(self) -> str:
         """The model file of the run (from the header), without folder and extension."""
         for line in self.header:

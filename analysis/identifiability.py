@@ -1,0 +1,91 @@
+"""Identifiability of the six wmlc + neo-Hookean parameters from stress-stretch curves (issue 9,
+part 3): synthetic curves made from Table 3 (both directions, on the representative sample) are
+fitted from starts at +-20 % of Table 3; the recovered parameters, and the singular values and
+right singular vectors of the Jacobian of the log-residuals at the solution (a combination of
+parameters with a small singular value is not determined by the curves).
+
+    python analysis/identifiability.py [--out results/identifiability] [--starts 4]
+
+Slow study (each fit some 30-80 stretch curves of a few seconds). Writes <out>.json and prints
+the table (the README's).
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+
+from tunica import calibration, experiment, models
+
+NAMES = list(calibration.PARAMETERS)
+
+
+def synthetic_targets(model: calibration.Model) -> list[calibration.Target]:
+    """The Table 3 curves of both directions as data (increments before the lock)."""
+    out = []
+    for direction in ("circumferential", "axial"):
+        res = model.curve(direction, {})
+        keep = (res.lam > 1.0) & (res.lam < res.lambda_lock) & (res.converged == 1)
+        out.append(calibration.Target(direction, experiment.Curve(res.lam[keep], res.sigma[keep],
+                                                                  f"Table 3, {direction}")))
+    return out
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--out", default="results/identifiability")
+    parser.add_argument("--starts", type=int, default=4, help="number of +-20 %% starts")
+    parser.add_argument("--sample", default="representative", choices=("representative", "paper"))
+    args = parser.parse_args()
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    t3 = models.parameters(calibration.BASE_MODEL)
+    base = {"sample": args.sample}
+    cache = f"{out}_cache"
+    targets = synthetic_targets(calibration.Model(cache, base))
+    hi = min(t.curve.stretch.max() for t in targets)
+    rng = np.random.default_rng(20261215)
+    signs = list(itertools.product((-1, 1), repeat=len(NAMES)))
+    picks = rng.choice(len(signs), size=args.starts, replace=False)
+    fits = []
+    for n, pick in enumerate(picks, 1):
+        start = {k: t3[k] * (1 + 0.2 * s) for k, s in zip(NAMES, signs[pick])}
+        print(f"start {n}: " + ", ".join(f"{k} {100 * (start[k] / t3[k] - 1):+.0f} %"
+                                         for k in NAMES), flush=True)
+        t0 = time.perf_counter()
+        fit = calibration.calibrate(NAMES, targets, start=start, lo=1.02, hi=float(hi),
+                                    cache=cache, base=base, progress=False)
+        err = {k: fit.values[k] / t3[k] - 1 for k in NAMES}
+        print("  recovered: " + ", ".join(f"{k} {100 * e:+.2f} %" for k, e in err.items())
+              + f"; cost {fit.cost:.3g}, {fit.n_evaluations} evaluations, "
+              f"{time.perf_counter() - t0:.0f} s", flush=True)
+        fits.append({"start": start, "values": fit.values, "relative_error": err,
+                     "cost": fit.cost, "evaluations": fit.n_evaluations,
+                     "singular_values": fit.singular_values})
+    # the Jacobian at Table 3 itself: which combinations the curves determine
+    model = calibration.Model(cache, base)
+    x0 = np.log([t3[k] for k in NAMES])
+    h = 1e-3
+    r0 = calibration.residuals(model, NAMES, x0, targets, 1.02, float(hi))
+    jac = np.column_stack([(calibration.residuals(model, NAMES, x0 + h * e, targets, 1.02,
+                                                  float(hi)) - r0) / h
+                           for e in np.eye(len(NAMES))])
+    u, sv, vt = np.linalg.svd(jac, full_matrices=False)
+    print("\nsingular values of the Jacobian at Table 3 (log parameters):")
+    for s, v in zip(sv, vt):
+        combo = " ".join(f"{c:+.2f} {k}" for c, k in sorted(zip(v, NAMES), key=lambda t:
+                                                             -abs(t[0]))[:3])
+        print(f"  {s:10.3g}   {combo}")
+    Path(f"{out}.json").write_text(json.dumps({
+        "names": NAMES, "fits": fits, "singular_values_at_table3": sv.tolist(),
+        "right_singular_vectors": vt.tolist(), "sample": args.sample}, indent=1))
+    print(f"wrote {out}.json")
+
+
+if __name__ == "__main__":
+    main()
