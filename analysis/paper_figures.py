@@ -11,8 +11,9 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from tunica import experiment, report
-from tunica.stretch import load_result
+from tunica import experiment
+from tunica.scenes.stretch import load as load_result
+from tunica.scenes.stretch import report
 
 
 def main() -> None:

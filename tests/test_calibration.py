@@ -37,7 +37,7 @@ def test_recovers_the_parameters_of_a_synthetic_curve(cache, truth):
     start = {"kBT_c": 1.15 * T3["kBT_c"], "C_c": 0.85 * T3["C_c"]}
     fit = calibration.calibrate(["kBT_c", "C_c"], [calibration.Target("circumferential", truth)],
                                 start=start, lo=1.02, hi=float(truth.stretch.max()),
-                                cache=cache / "fit", base=TINY, progress=False)
+                                cache=cache / "fit", base=TINY, progress=False, correct=False)
     assert fit.success
     for name in ("kBT_c", "C_c"):
         assert fit.values[name] == pytest.approx(T3[name], rel=0.02), name
@@ -46,7 +46,7 @@ def test_recovers_the_parameters_of_a_synthetic_curve(cache, truth):
     # a second identical fit replays its cache
     again = calibration.calibrate(["kBT_c", "C_c"], [calibration.Target("circumferential", truth)],
                                   start=start, lo=1.02, hi=float(truth.stretch.max()),
-                                  cache=cache / "fit", base=TINY, progress=False)
+                                  cache=cache / "fit", base=TINY, progress=False, correct=False)
     assert again.n_cached == again.n_evaluations and again.values == fit.values
 
 
@@ -106,3 +106,37 @@ def test_sensitivity_signs_on_the_tiny_sample(cache):
     d = calibration.log_derivatives(curves, at=(1.1,))
     assert d[("circumferential", "kBT_c")][0] > 0.3
     assert d[("circumferential", "lmax_c")][0] < -1.0
+
+
+def test_sample_correction_maps_the_pair_it_was_measured_on():
+    """applied to the representative curve it came from, the correction gives the paper curve
+    (stress to interpolation accuracy, and the paper's locking stretch exactly)"""
+    lam = np.linspace(1.0, 1.3, 61)
+    rep = _fake_curve(lam, 10 * (lam ** 4 - 1) + 1e-3)
+    paper = _fake_curve(lam, 10 * (lam ** 4 - 1) * (1.1 - 0.3 * (lam - 1)) + 1e-3)
+    rep.zcont = paper.zcont = 0.95
+    rep.z_max, paper.z_max = 0.95 * (lam - 1) / 0.29, 0.95 * (lam - 1) / 0.27
+    corr = calibration.SampleCorrection.measure(paper, rep)
+    assert corr.lock(rep.lambda_lock) == pytest.approx(paper.lambda_lock, abs=1e-12)
+    at = np.linspace(1.02, paper.lambda_lock - 0.01, 25)
+    np.testing.assert_allclose(calibration.model_stress(rep, at, corr),
+                               calibration.model_stress(paper, at), rtol=2e-3)
+
+
+def test_corrected_fit_recovers_the_parameters_of_another_sample(cache):
+    """data made on a small strip with free edges is fitted on the (periodic, cheaper) tiny
+    representative sample corrected to that strip: the parameters come back, and the strip's own
+    residuals at the fit are as small as the corrected surrogate's"""
+    strip = {**TINY, "sample": "paper", "length": 600, "width": 1200}
+    res = calibration.Model(cache / "strip_truth", strip).curve("circumferential", {})
+    keep = (res.lam > 1.0) & (res.lam < res.lambda_lock)
+    truth = experiment.Curve(res.lam[keep], res.sigma[keep], "synthetic, small strip")
+    start = {"kBT_c": 1.15 * T3["kBT_c"], "C_c": 0.85 * T3["C_c"]}
+    fit = calibration.calibrate(["kBT_c", "C_c"], [calibration.Target("circumferential", truth)],
+                                start=start, lo=1.02, hi=float(truth.stretch.max()),
+                                cache=cache / "corrected", base=TINY, paper_base=strip,
+                                progress=False)
+    assert len(fit.rounds) >= 2 and fit.n_paper_evaluations >= 2
+    for name in ("kBT_c", "C_c"):
+        assert fit.values[name] == pytest.approx(T3[name], rel=0.02), name
+    assert fit.paper_cost < 1e-4

@@ -95,8 +95,19 @@ def main(argv: list[str] | None = None) -> int:
     model = calibration.write_model(fit.values, f"{out}_model.in",
                                     note=f"fitted to {', '.join(fit.targets)} data over "
                                          f"{fit.lo}-{fit.hi} ({args.sample} sample)")
-    print(f"\n{fit.message} after {fit.n_evaluations} evaluations ({fit.n_cached} cached), "
+    print(f"\n{fit.message} after {fit.n_evaluations} evaluations of the {args.sample} sample "
+          f"and {fit.n_paper_evaluations} of the paper sample ({fit.n_cached} cached), "
           f"{fit.wall_s:.0f} s")
+    for k, r in enumerate(fit.rounds, 1):
+        checks = "; ".join(
+            f"{d}: corrected curve within {100 * c['largest_stress_difference']:.1f} % of the "
+            f"paper sample's, lock {c['lock_predicted']:.4f} predicted, {c['lock_paper']:.4f} run"
+            for d, c in ((key[:-6], v) for key, v in r.items() if key.endswith("_check")))
+        print(f"  round {k}: cost {r['cost']:.4g}, {r['evaluations']} evaluations, largest "
+              f"parameter change {100 * r['largest_change']:.2g} %" + (f"; {checks}" if checks
+                                                                      else ""))
+    if math.isfinite(fit.paper_cost):
+        print(f"  cost of the paper sample at the fit: {fit.paper_cost:.4g}")
     table3 = calibration.models.parameters(calibration.BASE_MODEL)
     for n in fit.names:
         print(f"  {n:7s} {fit.values[n]:12.6g}  +- {100 * fit.relative_stderr[n]:.2g} %   "
