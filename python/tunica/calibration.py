@@ -308,7 +308,8 @@ def calibrate(names: Sequence[str], targets: Sequence[Target] | None = None,
               base: dict[str, Any] | None = None, progress: bool | Callable = True,
               diff_step: float = 1e-3, max_nfev: int = 200, nprocs: int = 1,
               correct: bool | None = None, tolerance: float = 0.01,
-              max_rounds: int = 6, xtol: float = 1e-4, paper_base: dict[str, Any] | None = None) -> FitResult:
+              max_rounds: int = 6, xtol: float = 1e-4,
+              paper_base: dict[str, Any] | None = None) -> FitResult:
     """Fit a subset `names` of PARAMETERS to the target curves by least squares
     (scipy.optimize.least_squares, trust region reflective, in log space).
 
@@ -333,8 +334,8 @@ def calibrate(names: Sequence[str], targets: Sequence[Target] | None = None,
     progress : bool or callable
         True: one line per evaluation; a callable gets each Evaluation.
     diff_step : float
-        Relative step of the finite-difference Jacobian in log space (1e-3: well above the
-        minimiser's noise in the stresses, ~1e-6).
+        Step of the finite-difference Jacobian in ln p (1e-3, i.e. 0.1 % in every parameter:
+        well above the minimiser's noise in the stresses, ~1e-6).
     max_nfev : int
         Largest number of Jacobian-free evaluations of least_squares.
     nprocs : int
@@ -384,20 +385,34 @@ def calibrate(names: Sequence[str], targets: Sequence[Target] | None = None,
     fixed_names = [f for f in fixed if f not in names]
     log_fixed = np.log([fixed[f] for f in fixed_names])
 
-    def fun(x: np.ndarray) -> np.ndarray:
-        return residuals(model, names + fixed_names, np.concatenate([x, log_fixed]), targets,
-                         lo, hi)
+    # x = ln(p / p_start), and a forward-difference Jacobian with the same step diff_step in
+    # every ln p (least_squares' own relative step would scale with |x|: zero at the start)
+    x_ref = np.log([start[n] for n in names])
 
-    x0 = np.log([start[n] for n in names])
-    lb = np.log([bounds[n][0] for n in names])
-    ub = np.log([bounds[n][1] for n in names])
+    def fun(x: np.ndarray) -> np.ndarray:
+        return residuals(model, names + fixed_names, np.concatenate([x + x_ref, log_fixed]),
+                         targets, lo, hi)
+
+    def jac(x: np.ndarray) -> np.ndarray:
+        f0 = fun(x)  # cached: least_squares has just evaluated it
+        cols = []
+        for i in range(len(x)):
+            step = np.zeros_like(x)
+            # step away from a bound it would cross
+            step[i] = diff_step if x[i] + diff_step <= ub[i] else -diff_step
+            cols.append((fun(x + step) - f0) / step[i])
+        return np.column_stack(cols)
+
+    x0 = np.zeros(len(names))
+    lb = np.log([bounds[n][0] for n in names]) - x_ref
+    ub = np.log([bounds[n][1] for n in names]) - x_ref
     if correct is None:
         correct = model.base.get("sample") == "representative"
     paper = Model(Path(cache) / "paper", {**model.base, "sample": "paper", **(paper_base or {})},
                   report, nprocs)
 
     def all_values(x: np.ndarray) -> dict[str, float]:
-        return dict(zip(names + fixed_names, np.exp(np.concatenate([x, log_fixed]))))
+        return dict(zip(names + fixed_names, np.exp(np.concatenate([x + x_ref, log_fixed]))))
 
     rounds: list[dict[str, Any]] = []
     x = x0
@@ -408,11 +423,11 @@ def calibrate(names: Sequence[str], targets: Sequence[Target] | None = None,
                 paper.curve(t.direction, vals), model.curve(t.direction, vals), vals)
                 for t in targets}
         n_before = len(model.evaluations)
-        sol = least_squares(fun, x, bounds=(lb, ub), diff_step=diff_step, method="trf",
-                            x_scale=1.0, max_nfev=max_nfev, xtol=xtol, ftol=1e-6)
+        sol = least_squares(fun, x, jac=jac, bounds=(lb, ub), method="trf", x_scale=1.0,
+                            max_nfev=max_nfev, xtol=xtol, ftol=1e-6)
         change = float(np.max(np.abs(np.expm1(sol.x - x))))
         x = sol.x
-        rounds.append({"values": {n: float(v) for n, v in zip(names, np.exp(x))},
+        rounds.append({"values": {n: float(v) for n, v in zip(names, np.exp(x + x_ref))},
                        "cost": float(sol.cost), "evaluations": len(model.evaluations) - n_before,
                        "largest_change": change})
         if correct and change <= tolerance and len(rounds) > 1:
@@ -436,7 +451,7 @@ def calibrate(names: Sequence[str], targets: Sequence[Target] | None = None,
                 "lock_predicted": float(want.lock(rep.lambda_lock))}
     rel, corr, sv = covariance_summary(sol.jac, sol.fun)
     return FitResult(
-        names=names, values={n: float(v) for n, v in zip(names, np.exp(x))},
+        names=names, values={n: float(v) for n, v in zip(names, np.exp(x + x_ref))},
         start=start, fixed=fixed, relative_stderr={n: float(r) for n, r in zip(names, rel)},
         correlation=corr.tolist(), singular_values=sv.tolist(), cost=float(sol.cost),
         residuals=sol.fun.tolist(), n_evaluations=len(model.evaluations),
