@@ -142,6 +142,32 @@ def test_find_bonds_matches_brute_force(small_strip):
     np.testing.assert_array_equal(small_strip.bonds, np.column_stack([i, j]))
 
 
+@pytest.mark.parametrize("axis", ["x", "y"])
+def test_periodic_strip_is_a_perfect_lattice_across_its_boundary(axis):
+    """bonds cross the periodic boundary with length 2R (minimum image, brute force), every
+    inner-layer cell away from the free edges has 12, and the period is a whole number of rows
+    (x: even, to keep the row stagger) or of cells (y)"""
+    s = lat.hcp_strip(length=600.0 if axis == "y" else 280.0, width=290.0 if axis == "y"
+                      else 600.0, thickness=320.0, periodic=axis)
+    a = "xy".index(axis)
+    period = s.box[a, 1] - s.box[a, 0]
+    step = lat.row_spacing(R) if axis == "x" else D
+    n = period / step
+    assert n == pytest.approx(round(n), abs=1e-9) and (axis == "y" or round(n) % 2 == 0)
+    p = s.positions
+    delta = p[:, None] - p[None]
+    delta[..., a] -= period * np.round(delta[..., a] / period)
+    d = np.linalg.norm(delta, axis=2)
+    i, j = np.nonzero(np.triu(d <= D * (1 + lat.STRIP_TOL), k=1))
+    np.testing.assert_array_equal(s.bonds, np.column_stack([i, j]))
+    np.testing.assert_allclose(d[i, j], D, rtol=1e-9)
+    crossing = np.abs(p[i, a] - p[j, a]) > 2 * D
+    assert crossing.sum() > 0
+    bulk = lat.bulk_mask(s)
+    assert bulk.sum() > 0
+    assert np.all(lat.coordination(s)[bulk] == 12)
+
+
 # --------------------------------------------------------------------------------------------
 # ring and tube
 # --------------------------------------------------------------------------------------------

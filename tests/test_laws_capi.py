@@ -8,6 +8,9 @@ import numpy as np
 import pytest
 import reference as ref
 from support import Laws
+from tunica import laws as tunica_laws
+
+T3 = ref.PARAMS["table3"]
 
 
 @pytest.fixture(scope="module")
@@ -99,7 +102,22 @@ def test_hooke_law(laws):
 def test_wrong_parameter_count_is_refused(laws):
     f, u = ctypes.c_double(), ctypes.c_double()
     p = (ctypes.c_double * 1)(170.0)
-    assert laws.lib.tunica_contact(b"jkr", 70.0, 36.0, 36.0, p, 1, 1.0, 0.9, 0,
-                                   ctypes.byref(f), ctypes.byref(u)) == -1
-    assert laws.lib.tunica_contact(b"nosuch", 70.0, 36.0, 36.0, p, 1, 1.0, 0.9, 0,
-                                   ctypes.byref(f), ctypes.byref(u)) == -1
+    lib = tunica_laws._lib()
+    assert lib.tunica_contact(b"jkr", 70.0, 36.0, 36.0, p, 1, 1.0, 0.9, 0,
+                              ctypes.byref(f), ctypes.byref(u)) == -1
+    assert lib.tunica_contact(b"nosuch", 70.0, 36.0, 36.0, p, 1, 1.0, 0.9, 0,
+                              ctypes.byref(f), ctypes.byref(u)) == -1
+    with pytest.raises(ValueError, match="contact model 'jkr' with 1 parameters"):
+        tunica_laws.contact("jkr", 70.0, 36.0, 36.0, 170.0)
+
+
+def test_pair_indentation_of_table3():
+    """tunica.laws.pair_indentation: paper section 4.1's 0.16 R and 0.3 R (MODEL.md), and
+    against the independent numpy reference of tests/reference.py"""
+    from test_reference import equilibrium_d
+
+    for d, target, tol in (("c", 0.160, 0.005), ("x", 0.30, 0.01)):
+        got = tunica_laws.pair_indentation(T3["kBT_" + d], T3["lmax_ratio_" + d], T3["C_" + d])
+        assert got == pytest.approx(target, abs=tol)
+        assert got == pytest.approx(equilibrium_d(T3["C_" + d], T3["kBT_" + d],
+                                                  T3["lmax_ratio_" + d]), rel=1e-9)

@@ -119,7 +119,11 @@ class Model:
         return f"{direction}_{digest}"
 
     def curve(self, direction: str, values: dict[str, float]) -> stretch.StretchResult:
-        """The stretch curve with these deck variables (from the cache if it has it)."""
+        """The stretch curve with these deck variables (from the cache if it has it).
+        Floats are rounded to 12 significant digits (far below what the curves resolve), so
+        that exp(log(p)) and p are the same evaluation."""
+        values = {k: (float(f"{v:.12g}") if isinstance(v, (float, np.floating)) else v)
+                  for k, v in values.items()}
         out = self.cache / self.key(direction, values)
         t0 = time.perf_counter()
         done = out.with_name(out.name + ".dat")
@@ -277,6 +281,9 @@ class FitResult:
     paper_cost: float = math.nan
     #: paper-sample runs (evaluations of the correction)
     n_paper_evaluations: int = 0
+    #: stretch runs made (not from the cache) and their wall time [s], per sample
+    runs: dict[str, int] = field(default_factory=dict)
+    runs_wall_s: dict[str, float] = field(default_factory=dict)
 
     def to_json(self, path: str | os.PathLike) -> None:
         Path(path).write_text(json.dumps(asdict(self), indent=1) + "\n")
@@ -458,7 +465,11 @@ def calibrate(names: Sequence[str], targets: Sequence[Target] | None = None,
         n_cached=sum(ev.cached for ev in model.evaluations + paper.evaluations),
         wall_s=time.perf_counter() - t0, success=bool(sol.success), message=str(sol.message),
         lo=lo, hi=hi, targets=[t.direction for t in targets], rounds=rounds,
-        paper_cost=paper_cost, n_paper_evaluations=len(paper.evaluations))
+        paper_cost=paper_cost, n_paper_evaluations=len(paper.evaluations),
+        runs={m.base["sample"]: sum(not ev.cached for ev in m.evaluations)
+              for m in (model, paper) if m.evaluations},
+        runs_wall_s={m.base["sample"]: sum(ev.wall for ev in m.evaluations if not ev.cached)
+                     for m in (model, paper) if m.evaluations})
 
 
 def write_model(values: dict[str, float], path: str | os.PathLike, note: str = "",

@@ -106,6 +106,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"  round {k}: cost {r['cost']:.4g}, {r['evaluations']} evaluations, largest "
               f"parameter change {100 * r['largest_change']:.2g} %" + (f"; {checks}" if checks
                                                                       else ""))
+    for sample, n in fit.runs.items():
+        print(f"  {sample} sample: {n} runs, {fit.runs_wall_s[sample]:.0f} s "
+              f"({fit.runs_wall_s[sample] / max(n, 1):.1f} s per run)")
     if math.isfinite(fit.paper_cost):
         print(f"  cost of the paper sample at the fit: {fit.paper_cost:.4g}")
     table3 = calibration.models.parameters(calibration.BASE_MODEL)
@@ -119,12 +122,16 @@ def main(argv: list[str] | None = None) -> int:
     print(f"wrote {out}.json and {model}")
     if not args.no_paper:
         curves = []
+        # the paper-sample runs of the corrected fit's cache (the fit's last correction was
+        # measured at the fitted values, its first at the start: usually Table 3)
+        cache = Path(args.cache or f"{out}_cache")
+        paper = calibration.Model(cache / "paper" if args.sample == "representative" else cache,
+                                  {"sample": "paper"})
         for t in targets:
-            for label, model_name in [("Table 3", calibration.BASE_MODEL),
-                                      ("fitted", str(model))]:
-                res = stretch.run(t.direction, progress=False, model=model_name, final_dump=False,
-                                  restart_every=0, out=str(out.with_name(
-                                      f"{out.name}_paper_{t.direction}_{label.replace(' ', '')}")))
+            table3 = calibration.models.parameters(calibration.BASE_MODEL)
+            for label, values in [("Table 3", {**{n: table3[n] for n in fit.names}, **fit.fixed}),
+                                  ("fitted", {**fit.fixed, **fit.values})]:
+                res = paper.curve(t.direction, values)
                 mean, worst, reach = errors_over(res, t.curve, args.lo, args.hi)
                 print(f"  paper sample, {t.direction}, {label}: mean |error| {100 * mean:.1f} %, "
                       f"largest {100 * worst:.1f} % over {args.lo}-{reach:.3g} "

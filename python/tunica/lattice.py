@@ -386,14 +386,17 @@ def bulk_mask(lattice: Lattice, margin: float | None = None) -> np.ndarray:
     A cell is in the bulk if it is not in the first or last layer and its centre is at least
     `margin` (default 2R) from the outermost cell centres of its own layer along the axial
     and (unless the lattice is closed circumferentially) the circumferential direction,
-    measured as arc length on a ring or tube.
+    measured as arc length on a ring or tube (a periodic strip has no surface along its
+    periodic axis).
     """
     margin = 2.0 * lattice.radius.max() if margin is None else margin
     p, k = lattice.positions, lattice.layer
     inner = (k > 0) & (k < lattice.n_layers - 1)
-    surface = [p[:, 0]]
+    periodic = lattice.params.get("periodic") if lattice.geometry == "strip" else None
+    surface = [p[:, 0]] if periodic != "x" else []  # a periodic axis has no free surface
     if lattice.geometry == "strip":
-        surface.append(p[:, 1])
+        if periodic != "y":
+            surface.append(p[:, 1])
     elif lattice.cut:
         surface.append(np.hypot(p[:, 1], p[:, 2]) * polar_angle(p))
     slack = margin * (1.0 - FIT_EPS)

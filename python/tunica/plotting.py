@@ -120,3 +120,37 @@ def sensitivity_panels(curves: dict, directions: Sequence[str] = ("circumferenti
             if r == 0:
                 ax.legend(fontsize=6)
     return fig, axes
+
+
+def pareto_front(cost: Sequence[float], error: Sequence[float]) -> np.ndarray:
+    """Indices of the points no other point beats in both cost and error (both smaller is
+    better; nan points are never on the front), ordered by cost."""
+    cost, error = np.asarray(cost, float), np.asarray(error, float)
+    ok = np.flatnonzero(np.isfinite(cost) & np.isfinite(error))
+    front, best = [], np.inf
+    for i in ok[np.lexsort((error[ok], cost[ok]))]:
+        if error[i] < best:
+            front.append(i)
+            best = error[i]
+    return np.array(front, int)
+
+
+def plot_pareto(cost: Sequence[float], error: Sequence[float], labels: Sequence[str], ax=None,
+                xlabel: str = "wall time [s]", ylabel: str = "error"):
+    """Error against cost, log-log, every point labelled and the Pareto front joined."""
+    ax = _axes(ax)
+    cost, error = np.asarray(cost, float), np.asarray(error, float)
+    front = pareto_front(cost, error)
+    ax.scatter(cost, error, s=14, color="0.5", zorder=2)
+    ax.plot(cost[front], error[front], "-o", color="C3", ms=4, lw=1, zorder=3,
+            label="Pareto front")
+    for x, y, text in zip(cost, error, labels):
+        if np.isfinite(x) and np.isfinite(y):
+            ax.annotate(text, (x, y), fontsize=6, xytext=(3, 2), textcoords="offset points")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    return ax

@@ -29,7 +29,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 from ... import decks, inputs_dir, runner
-from .result import StretchResult, load, parse_log
+from .result import StretchResult, accuracy_errors, load, parse_log
 
 __all__ = ["DECKS", "DIRECTIONS", "StretchResult", "deck", "load", "parse_log", "run",
            "variables"]

@@ -183,6 +183,28 @@ class StretchResult:
                 w.writerow([_csv_value(col[i]) for col in d.values()])
 
 
+def accuracy_errors(result: StretchResult, reference: StretchResult,
+                    at: tuple[float, ...] = (1.1, 1.2, 1.25)) -> dict[str, float]:
+    """How far a curve is from a (tighter) reference run of the same scene.
+
+    Returns ``sigma_<lambda>``: relative error of sigma at each stretch in `at`; ``J_<lambda>``:
+    absolute error of the volume ratio J there; ``lock``: absolute error of the locking stretch;
+    ``sigma_max``: the largest of the sigma errors (absolute value). Errors are nan where either
+    curve does not reach.
+    """
+    out: dict[str, float] = {}
+    for a in at:
+        s, r = result.stress_at(a), reference.stress_at(a)
+        out[f"sigma_{a:g}"] = float(s / r - 1.0)
+        j = np.interp(a, result.lam, result.J, left=np.nan, right=np.nan)
+        jr = np.interp(a, reference.lam, reference.J, left=np.nan, right=np.nan)
+        out[f"J_{a:g}"] = float(j - jr)
+    out["lock"] = float(result.lambda_lock - reference.lambda_lock)
+    errs = [abs(out[f"sigma_{a:g}"]) for a in at]
+    out["sigma_max"] = float(max(errs)) if all(map(math.isfinite, errs)) else math.nan
+    return out
+
+
 def _csv_value(v: Any) -> Any:
     if isinstance(v, (np.floating, float)):
         return repr(float(v))

@@ -1,0 +1,162 @@
+"""What accuracy costs in time (issue 11, part 1): every knob of the stretch scene varied one at
+a time from the defaults, and in the combinations that matter, each run against a tight
+reference run (ftol 0.01 nN, increments of 0.005) of the same scene: the relative error of sigma
+at lambda 1.1, 1.2, 1.25, the error of J there and of the locking stretch, and the wall time to
+lambda 1.2 and to the lock. A Pareto figure (largest sigma error against time) and the table.
+
+    python analysis/accuracy_study.py [--direction circumferential] [--out results/accuracy]
+                                      [--only LABEL ...] [--repeat 1]
+
+Slow study (some 25 runs of the paper sample, ~40 minutes on 2 cores). Each run's row is
+appended to <out>.jsonl as soon as it is done, and rows already there are not run again: an
+interrupted study started again goes on. Writes <out>.png and <out>.md (the README's table).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from tunica import models, plotting
+from tunica.scenes import stretch
+
+REFERENCE = {"ftol": 0.01, "dlambda": 0.005}
+T3 = models.parameters("table3_wmlc_neohookean")
+SCALE_24 = (24 / 36) ** 3
+
+#: label -> deck variables changed from the defaults (ftol 1 nN, dlambda 0.02, cg quadratic,
+#: dmax 2 um, secant predictor, exact neo-Hookean, paper sample, R 36 um, skin 10 um, 1 rank)
+SETTINGS: dict[str, dict[str, Any]] = {
+    "default": {},
+    "ftol 10": {"ftol": 10},
+    "ftol 3": {"ftol": 3},
+    "ftol 0.3": {"ftol": 0.3},
+    "ftol 0.1": {"ftol": 0.1},
+    "dlambda 0.04": {"dlambda": 0.04},
+    "dlambda 0.01": {"dlambda": 0.01},
+    "predictor affine": {"predictor": "affine"},
+    "cg backtrack": {"linesearch": "backtrack"},
+    "cg forcezero": {"linesearch": "forcezero"},
+    "dmax 0.5": {"dmax": 0.5},
+    "dmax 5": {"dmax": 5},
+    "sd": {"min_style": "sd"},
+    "fire": {"min_style": "fire"},
+    "hftn": {"min_style": "hftn"},
+    "Taylor neo-Hookean": {"model": "table3_wmlc_taylor"},
+    "representative sample": {"sample": "representative"},
+    "R 24 um": {"radius": 24, "kBT_c": T3["kBT_c"] * SCALE_24, "kBT_x": T3["kBT_x"] * SCALE_24},
+    "skin 5": {"skin": 5},
+    "skin 20": {"skin": 20},
+    "2 MPI ranks": {"nprocs": 2},
+    # combinations along the front
+    "ftol 3, dlambda 0.04": {"ftol": 3, "dlambda": 0.04},
+    "ftol 0.3, dlambda 0.01": {"ftol": 0.3, "dlambda": 0.01},
+    "representative, ftol 3, dlambda 0.04": {"sample": "representative", "ftol": 3,
+                                             "dlambda": 0.04},
+}
+AT = (1.1, 1.2, 1.25)
+
+
+def run_one(label: str, settings: dict[str, Any], direction: str, folder: Path,
+            repeat: int) -> dict[str, Any]:
+    """One setting: the run (best wall time of `repeat`) and its numbers."""
+    settings = dict(settings)
+    nprocs = settings.pop("nprocs", 1)
+    best = None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        res = stretch.run(direction, progress=False, nprocs=nprocs, final_dump=False,
+                          restart_every=0, out=str(folder / label.replace(" ", "_").replace(
+                              ",", "")), datadir=str(folder / "data"), **settings)
+        wall = time.perf_counter() - t0
+        if best is None or wall < best[1]:
+            best = (res, wall)
+    res, wall = best
+    ok = res.converged == 1
+    return {"label": label, "settings": {**settings, "nprocs": nprocs}, "status": res.status,
+            "cells": res.cells, "increments": int(len(res) - 1),
+            "iterations": int(res.iters.sum()),
+            "wall_to_1.2_s": float(np.interp(1.2, res.lam[ok], res.wall_total[ok],
+                                             right=np.nan)),
+            "wall_to_lock_s": float(res.wall_total[-1]), "wall_process_s": wall,
+            "lock": float(res.lambda_lock),
+            "sigma": {f"{a:g}": float(res.stress_at(a)) for a in AT},
+            "J": {f"{a:g}": float(np.interp(a, res.lam, res.J)) for a in AT}, "out": res.out}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--direction", default="circumferential", choices=stretch.DIRECTIONS)
+    parser.add_argument("--out", default="results/accuracy")
+    parser.add_argument("--only", nargs="+", metavar="LABEL", help="run only these settings")
+    parser.add_argument("--repeat", type=int, default=1, help="runs per setting, best time")
+    args = parser.parse_args()
+    out = Path(args.out)
+    folder = out.parent / f"{out.name}_runs"
+    folder.mkdir(parents=True, exist_ok=True)
+    rows_path = Path(f"{out}.jsonl")
+    done = {}
+    if rows_path.is_file():
+        for line in rows_path.read_text().splitlines():
+            if line.strip():
+                row = json.loads(line)
+                done[row["label"]] = row
+    todo = [("reference", REFERENCE)] + [(k, v) for k, v in SETTINGS.items()
+                                         if not args.only or k in args.only]
+    for label, settings in todo:
+        if label in done:
+            continue
+        print(f"{label}: {settings} ...", flush=True)
+        row = run_one(label, settings, args.direction, folder, args.repeat)
+        print(f"  {row['status']}, {row['cells']} cells, lock {row['lock']:.4f}, "
+              f"{row['wall_to_1.2_s']:.1f} s to 1.2, {row['wall_to_lock_s']:.1f} s to the lock, "
+              f"{row['iterations']} iterations", flush=True)
+        with open(rows_path, "a") as f:
+            f.write(json.dumps(row) + "\n")
+        done[label] = row
+    ref = stretch.load(done["reference"]["out"])
+    table = []
+    for label, _ in todo[1:]:
+        row = done[label]
+        err = stretch.accuracy_errors(stretch.load(row["out"]), ref, AT)
+        table.append((label, row, err))
+    # the Markdown table of the README
+    lines = ["| setting | cells | sigma error at 1.1 / 1.2 / 1.25 | J error at 1.2 | lock error "
+             "| time to 1.2 | time to the lock | CG iterations |",
+             "|---|---|---|---|---|---|---|---|"]
+    for label, row, err in table:
+        sig = " / ".join(f"{100 * err[f'sigma_{a:g}']:+.2f} %" for a in AT)
+        lines.append(f"| {label} | {row['cells']} | {sig} | {err['J_1.2']:+.1e} | "
+                     f"{err['lock']:+.4f} | {row['wall_to_1.2_s']:.1f} s | "
+                     f"{row['wall_to_lock_s']:.1f} s | {row['iterations']} |")
+    r = done["reference"]
+    lines.append(f"| reference (ftol 0.01, dlambda 0.005) | {r['cells']} | sigma "
+                 + " / ".join(f"{r['sigma'][f'{a:g}']:.2f}" for a in AT)
+                 + f" kPa | J {r['J']['1.2']:.4f} | lock {r['lock']:.4f} | "
+                   f"{r['wall_to_1.2_s']:.1f} s | {r['wall_to_lock_s']:.1f} s | "
+                   f"{r['iterations']} |")
+    Path(f"{out}.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    # Pareto figure: largest sigma error (floored at 1e-5 so exact-looking runs still show)
+    cost = [row["wall_to_lock_s"] for _, row, _ in table]
+    error = [max(e["sigma_max"], 1e-5) if math.isfinite(e["sigma_max"]) else math.nan
+             for _, _, e in table]
+    ax = plotting.plot_pareto(cost, error, [lab for lab, _, _ in table],
+                              xlabel="wall time to the lock [s]",
+                              ylabel="largest |sigma error| at 1.1, 1.2, 1.25")
+    ax.set_title(f"{args.direction} pull, paper sample: error against a tight reference run",
+                 fontsize=8)
+    ax.get_figure().savefig(f"{out}.png", dpi=150)
+    front = plotting.pareto_front(cost, error)
+    print("Pareto front: " + ", ".join(table[i][0] for i in front))
+    print(f"wrote {out}.md, {out}.png, {rows_path}")
+
+
+if __name__ == "__main__":
+    main()
