@@ -140,3 +140,19 @@ def test_corrected_fit_recovers_the_parameters_of_another_sample(cache):
     for name in ("kBT_c", "C_c"):
         assert fit.values[name] == pytest.approx(T3[name], rel=0.02), name
     assert fit.paper_cost < 1e-4
+
+
+def test_indentation_limit_holds_the_fit_at_its_boundary(cache):
+    """a curve made with C_c x 0.6 (pair indentation 0.202 R) fitted with d / R <= 0.18: the
+    fit ends on the limit, between Table 3 and the truth, not at the truth"""
+    model = calibration.Model(cache / "soft", TINY)
+    res = model.curve("circumferential", {"C_c": 0.6 * T3["C_c"]})
+    keep = (res.lam > 1.0) & (res.lam < res.lambda_lock)
+    soft = experiment.Curve(res.lam[keep], res.sigma[keep], "synthetic, C_c x 0.6")
+    free = calibration.pair_indentations(model, {"C_c": 0.6 * T3["C_c"]}, ["circumferential"])
+    assert free["circumferential"] == pytest.approx(0.202, abs=0.001)
+    fit = calibration.calibrate(["C_c"], [calibration.Target("circumferential", soft)],
+                                lo=1.02, hi=float(soft.stretch.max()), cache=cache / "soft",
+                                base=TINY, progress=False, correct=False, max_indentation=0.18)
+    assert fit.indentation["circumferential"] == pytest.approx(0.18, abs=0.002)
+    assert 0.6 * T3["C_c"] < fit.values["C_c"] < T3["C_c"]

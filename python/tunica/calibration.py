@@ -237,11 +237,43 @@ def _dlambda(result: stretch.StretchResult) -> float:
     return float(steps[steps > 0].min()) if np.any(steps > 0) else 0.02
 
 
+#: scale of the indentation limit's residual: an excess of 0.01 R weighs as much as a factor e
+#: in the stress of a whole curve (the limit is kept to a few 0.001 R)
+INDENTATION_SCALE = 0.01
+
+
+def pair_indentations(model: Model, values: dict[str, float],
+                      directions: Sequence[str]) -> dict[str, float]:
+    """Equilibrium indentation d / R of an isolated bonded pair (tunica.laws.pair_indentation)
+    with the model's parameters of each direction: `values` over the model file's defaults."""
+    from . import laws
+
+    defaults = models.parameters(str(model.base["model"]))
+    every = {**defaults, **{k: float(v) for k, v in model.base.items()
+                            if k in defaults and not isinstance(v, str)}, **values}
+    law = "neohookean/taylor" if "taylor" in str(model.base["model"]) else "neohookean"
+    radius = float(model.base.get("radius", 36.0))
+    out = {}
+    for direction in directions:
+        s = "c" if direction == "circumferential" else "x"
+        out[direction] = laws.pair_indentation(every[f"kBT_{s}"], every[f"lmax_{s}"],
+                                               every[f"C_{s}"], radius, law)
+    return out
+
+
 def residuals(model: Model, names: Sequence[str], log_values: np.ndarray,
-              targets: Sequence[Target], lo: float, hi: float) -> np.ndarray:
-    """The fit's residuals for parameters exp(log_values) (see the module's description)."""
+              targets: Sequence[Target], lo: float, hi: float,
+              max_indentation: float | None = None) -> np.ndarray:
+    """The fit's residuals for parameters exp(log_values) (see the module's description);
+    with `max_indentation`, one more per direction: max(0, d/R - max_indentation) /
+    INDENTATION_SCALE, d the pair's equilibrium indentation."""
     values = dict(zip(names, np.exp(log_values)))
     out = []
+    if max_indentation is not None:
+        dirs = sorted({t.direction for t in targets})
+        d = pair_indentations(model, values, dirs)
+        out.append(np.array([max(0.0, d[k] - max_indentation) / INDENTATION_SCALE
+                             if math.isfinite(d[k]) else 1e3 for k in dirs]))
     for t in targets:
         pts = (t.curve.stretch >= lo) & (t.curve.stretch <= hi)
         lam, data = t.curve.stretch[pts], t.curve.stress_kpa[pts]
@@ -284,6 +316,9 @@ class FitResult:
     #: stretch runs made (not from the cache) and their wall time [s], per sample
     runs: dict[str, int] = field(default_factory=dict)
     runs_wall_s: dict[str, float] = field(default_factory=dict)
+    #: equilibrium indentation d / R of an isolated bonded pair at the fit, per direction fitted
+    indentation: dict[str, float] = field(default_factory=dict)
+    max_indentation: float | None = None
 
     def to_json(self, path: str | os.PathLike) -> None:
         Path(path).write_text(json.dumps(asdict(self), indent=1) + "\n")
@@ -316,7 +351,8 @@ def calibrate(names: Sequence[str], targets: Sequence[Target] | None = None,
               diff_step: float = 1e-3, max_nfev: int = 200, nprocs: int = 1,
               correct: bool | None = None, tolerance: float = 0.01,
               max_rounds: int = 6, xtol: float = 1e-4,
-              paper_base: dict[str, Any] | None = None) -> FitResult:
+              paper_base: dict[str, Any] | None = None,
+              max_indentation: float | None = None) -> FitResult:
     """Fit a subset `names` of PARAMETERS to the target curves by least squares
     (scipy.optimize.least_squares, trust region reflective, in log space).
 
@@ -359,6 +395,10 @@ def calibrate(names: Sequence[str], targets: Sequence[Target] | None = None,
     paper_base : dict, optional
         Deck variables of the sample the fit is corrected to (default: `base` with the paper
         sample).
+    max_indentation : float, optional
+        Keep the equilibrium indentation of an isolated bonded pair, d / R, at or below this
+        (e.g. 0.3: Table 3's axial set, and the range where the contact law is meant to hold,
+        d <= 0.6 Rt); a penalty residual, see :func:`residuals`.
     """
     from scipy.optimize import least_squares
 
@@ -398,7 +438,7 @@ def calibrate(names: Sequence[str], targets: Sequence[Target] | None = None,
 
     def fun(x: np.ndarray) -> np.ndarray:
         return residuals(model, names + fixed_names, np.concatenate([x + x_ref, log_fixed]),
-                         targets, lo, hi)
+                         targets, lo, hi, max_indentation)
 
     def jac(x: np.ndarray) -> np.ndarray:
         f0 = fun(x)  # cached: least_squares has just evaluated it
@@ -457,6 +497,7 @@ def calibrate(names: Sequence[str], targets: Sequence[Target] | None = None,
                 "lock_paper": float(got.lambda_lock),
                 "lock_predicted": float(want.lock(rep.lambda_lock))}
     rel, corr, sv = covariance_summary(sol.jac, sol.fun)
+    indentation = pair_indentations(model, all_values(x), sorted({t.direction for t in targets}))
     return FitResult(
         names=names, values={n: float(v) for n, v in zip(names, np.exp(x + x_ref))},
         start=start, fixed=fixed, relative_stderr={n: float(r) for n, r in zip(names, rel)},
@@ -469,7 +510,8 @@ def calibrate(names: Sequence[str], targets: Sequence[Target] | None = None,
         runs={m.base["sample"]: sum(not ev.cached for ev in m.evaluations)
               for m in (model, paper) if m.evaluations},
         runs_wall_s={m.base["sample"]: sum(ev.wall for ev in m.evaluations if not ev.cached)
-                     for m in (model, paper) if m.evaluations})
+                     for m in (model, paper) if m.evaluations},
+        indentation=indentation, max_indentation=max_indentation)
 
 
 def write_model(values: dict[str, float], path: str | os.PathLike, note: str = "",

@@ -70,6 +70,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--cache", default=None, help="evaluation cache (<out>_cache)")
     parser.add_argument("--max-evaluations", type=int, default=200, dest="max_nfev")
     parser.add_argument("--nprocs", type=int, default=1, help="MPI ranks per stretch run")
+    parser.add_argument("--max-indentation", type=float, default=None, metavar="D_OVER_R",
+                        help="keep the equilibrium indentation of a bonded pair at or below "
+                             "D_OVER_R x R (e.g. 0.3; default: no limit)")
     parser.add_argument("--no-paper", action="store_true",
                         help="do not run the fitted and Table 3 models on the paper sample")
     args = parser.parse_args(argv)
@@ -83,7 +86,7 @@ def main(argv: list[str] | None = None) -> int:
         fit = calibration.calibrate(args.parameters, targets, lo=args.lo, hi=args.hi,
                                     cache=args.cache or f"{out}_cache",
                                     base={"sample": args.sample}, max_nfev=args.max_nfev,
-                                    nprocs=args.nprocs)
+                                    nprocs=args.nprocs, max_indentation=args.max_indentation)
     except (OSError, ValueError) as err:
         print(f"ERROR: {err}", file=sys.stderr)
         return 2
@@ -115,6 +118,9 @@ def main(argv: list[str] | None = None) -> int:
     for n in fit.names:
         print(f"  {n:7s} {fit.values[n]:12.6g}  +- {100 * fit.relative_stderr[n]:.2g} %   "
               f"(Table 3: {table3[n]:.6g})")
+    print("  equilibrium indentation of a bonded pair: " + ", ".join(
+        f"{d} {v:.3f} R" for d, v in fit.indentation.items())
+        + (f" (limit {fit.max_indentation} R)" if fit.max_indentation is not None else ""))
     print("  correlation:")
     for n, row in zip(fit.names, fit.correlation):
         print(f"    {n:7s} " + " ".join(f"{c:6.2f}" for c in row))
