@@ -6,7 +6,8 @@ parameters with a small singular value is not determined by the curves).
 
     python analysis/identifiability.py [--out results/identifiability] [--starts 4]
 
-Slow study (each fit some 30-80 stretch curves of a few seconds). Writes <out>.json and prints
+Slow study (each fit up to 7 x --max-evaluations pairs of curves of a few seconds; the
+Jacobian at Table 3 alone is 7 pairs). Writes <out>.json and prints
 the table (the README's).
 """
 
@@ -39,7 +40,10 @@ def synthetic_targets(model: calibration.Model) -> list[calibration.Target]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", default="results/identifiability")
-    parser.add_argument("--starts", type=int, default=4, help="number of +-20 %% starts")
+    parser.add_argument("--starts", type=int, default=2, help="number of +-20 %% starts")
+    parser.add_argument("--max-evaluations", type=int, default=30, dest="max_nfev",
+                        help="least_squares evaluations per fit (each one a curve per "
+                             "direction, plus 6 per Jacobian)")
     parser.add_argument("--sample", default="representative", choices=("representative", "paper"))
     args = parser.parse_args()
     out = Path(args.out)
@@ -49,41 +53,37 @@ def main() -> None:
     cache = f"{out}_cache"
     targets = synthetic_targets(calibration.Model(cache, base))
     hi = min(t.curve.stretch.max() for t in targets)
+    # the Jacobian at Table 3 itself: which combinations the curves determine
+    model = calibration.Model(cache, base)
+    jac = calibration.jacobian_at(model, NAMES, {k: t3[k] for k in NAMES}, targets, 1.02,
+                                  float(hi))
+    combos = calibration.identifiable_combinations(jac, NAMES)
+    print("\nsingular values of the Jacobian at Table 3 (ln p), with their combinations:")
+    for s, v in combos:
+        terms = sorted(v.items(), key=lambda kv: -abs(kv[1]))
+        print(f"  {s:10.3g}   " + " ".join(f"{c:+.2f} ln {k}" for k, c in terms if abs(c) >= 0.1))
+    summary = {"names": NAMES, "sample": args.sample, "combinations_at_table3": combos,
+               "fits": []}
+    Path(f"{out}.json").write_text(json.dumps(summary, indent=1))
     rng = np.random.default_rng(20261215)
     signs = list(itertools.product((-1, 1), repeat=len(NAMES)))
     picks = rng.choice(len(signs), size=args.starts, replace=False)
-    fits = []
     for n, pick in enumerate(picks, 1):
         start = {k: t3[k] * (1 + 0.2 * s) for k, s in zip(NAMES, signs[pick])}
         print(f"start {n}: " + ", ".join(f"{k} {100 * (start[k] / t3[k] - 1):+.0f} %"
                                          for k in NAMES), flush=True)
         t0 = time.perf_counter()
         fit = calibration.calibrate(NAMES, targets, start=start, lo=1.02, hi=float(hi),
-                                    cache=cache, base=base, progress=False)
+                                    cache=cache, base=base, progress=False, correct=False,
+                                    max_nfev=args.max_nfev)
         err = {k: fit.values[k] / t3[k] - 1 for k in NAMES}
         print("  recovered: " + ", ".join(f"{k} {100 * e:+.2f} %" for k, e in err.items())
               + f"; cost {fit.cost:.3g}, {fit.n_evaluations} evaluations, "
               f"{time.perf_counter() - t0:.0f} s", flush=True)
-        fits.append({"start": start, "values": fit.values, "relative_error": err,
-                     "cost": fit.cost, "evaluations": fit.n_evaluations,
-                     "singular_values": fit.singular_values})
-    # the Jacobian at Table 3 itself: which combinations the curves determine
-    model = calibration.Model(cache, base)
-    x0 = np.log([t3[k] for k in NAMES])
-    h = 1e-3
-    r0 = calibration.residuals(model, NAMES, x0, targets, 1.02, float(hi))
-    jac = np.column_stack([(calibration.residuals(model, NAMES, x0 + h * e, targets, 1.02,
-                                                  float(hi)) - r0) / h
-                           for e in np.eye(len(NAMES))])
-    u, sv, vt = np.linalg.svd(jac, full_matrices=False)
-    print("\nsingular values of the Jacobian at Table 3 (log parameters):")
-    for s, v in zip(sv, vt):
-        combo = " ".join(f"{c:+.2f} {k}" for c, k in sorted(zip(v, NAMES), key=lambda t:
-                                                             -abs(t[0]))[:3])
-        print(f"  {s:10.3g}   {combo}")
-    Path(f"{out}.json").write_text(json.dumps({
-        "names": NAMES, "fits": fits, "singular_values_at_table3": sv.tolist(),
-        "right_singular_vectors": vt.tolist(), "sample": args.sample}, indent=1))
+        summary["fits"].append({"start": start, "values": fit.values, "relative_error": err,
+                                "cost": fit.cost, "evaluations": fit.n_evaluations,
+                                "singular_values": fit.singular_values})
+        Path(f"{out}.json").write_text(json.dumps(summary, indent=1))
     print(f"wrote {out}.json")
 
 

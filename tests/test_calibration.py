@@ -156,3 +156,18 @@ def test_indentation_limit_holds_the_fit_at_its_boundary(cache):
                                 base=TINY, progress=False, correct=False, max_indentation=0.18)
     assert fit.indentation["circumferential"] == pytest.approx(0.18, abs=0.002)
     assert 0.6 * T3["C_c"] < fit.values["C_c"] < T3["C_c"]
+
+
+def test_identifiable_combinations_find_a_compensating_pair():
+    """residuals that depend on ln a + ln b only: the combination ln a - ln b is not determined
+    (singular value 0), ln a + ln b is"""
+    rng = np.random.default_rng(1)
+    col = rng.normal(size=20)
+    other = rng.normal(size=20)
+    jac = np.column_stack([col, col, other])
+    combos = calibration.identifiable_combinations(jac, ["a", "b", "c"])
+    assert [s for s, _ in combos] == sorted((s for s, _ in combos), reverse=True)
+    s_min, v_min = combos[-1]
+    assert s_min < 1e-12
+    assert abs(v_min["a"] + v_min["b"]) < 1e-12 and abs(abs(v_min["a"]) - 2 ** -0.5) < 1e-12
+    assert abs(v_min["c"]) < 1e-12

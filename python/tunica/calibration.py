@@ -285,6 +285,26 @@ def residuals(model: Model, names: Sequence[str], log_values: np.ndarray,
     return np.concatenate(out)
 
 
+def jacobian_at(model: Model, names: Sequence[str], values: dict[str, float],
+                targets: Sequence[Target], lo: float, hi: float,
+                step: float = 1e-3) -> np.ndarray:
+    """Forward-difference Jacobian of :func:`residuals` with respect to ln p at `values`
+    (one curve per target and parameter beyond the base ones)."""
+    x0 = np.log([values[n] for n in names])
+    r0 = residuals(model, names, x0, targets, lo, hi)
+    return np.column_stack([(residuals(model, names, x0 + step * e, targets, lo, hi) - r0)
+                            / step for e in np.eye(len(names))])
+
+
+def identifiable_combinations(jac: np.ndarray, names: Sequence[str]
+                              ) -> list[tuple[float, dict[str, float]]]:
+    """The singular values of a Jacobian in ln p, largest first, each with its right singular
+    vector as {name: weight}: a combination sum(weight ln p) with a small singular value hardly
+    changes the residuals, so the curves do not determine it."""
+    _, sv, vt = np.linalg.svd(jac, full_matrices=False)
+    return [(float(s), {n: float(c) for n, c in zip(names, v)}) for s, v in zip(sv, vt)]
+
+
 @dataclass
 class FitResult:
     """The outcome of :func:`calibrate` (parameters in deck units)."""

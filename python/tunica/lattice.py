@@ -451,8 +451,6 @@ def hcp_strip(length: float = 7210.0, width: float = 2810.0, thickness: float = 
     """
     if periodic not in (None, "x", "y"):
         raise ValueError(f"periodic = {periodic!r} must be None, 'x' or 'y'")
-    if periodic is not None:
-        return _periodic_strip(periodic, length, width, thickness, radius, pad, max_cells)
     length = _check_positive("length", length)
     width = _check_positive("width", width)
     thickness = _check_positive("thickness", thickness)
@@ -460,6 +458,8 @@ def hcp_strip(length: float = 7210.0, width: float = 2810.0, thickness: float = 
     pad = _check_range("pad", pad, 0.0, math.inf)
     _check_size(thickness / layer_spacing(radius) * length / row_spacing(radius)
                 * width / (2 * radius), max_cells)
+    if periodic is not None:
+        return _periodic_strip(periodic, length, width, thickness, radius, pad)
     n_layers = _n_layers(thickness, radius)
     _check_length("length", length, radius, 2.0 * radius + radius / math.sqrt(3.0))
     _check_length("width", width, radius, 3.0 * radius)
@@ -476,15 +476,8 @@ def hcp_strip(length: float = 7210.0, width: float = 2810.0, thickness: float = 
 
 
 def _periodic_strip(axis: str, length: float, width: float, thickness: float, radius: float,
-                    pad: float, max_cells: int | None) -> Lattice:
-    """hcp_strip(periodic=axis): see there."""
-    length = _check_positive("length", length)
-    width = _check_positive("width", width)
-    thickness = _check_positive("thickness", thickness)
-    radius = _check_positive("radius", radius)
-    pad = _check_range("pad", pad, 0.0, math.inf)
-    _check_size(thickness / layer_spacing(radius) * length / row_spacing(radius)
-                * width / (2 * radius), max_cells)
+                    pad: float) -> Lattice:
+    """hcp_strip(periodic=axis) with checked arguments: see there."""
     n_layers = _n_layers(thickness, radius)
     d, hx = 2.0 * radius, row_spacing(radius)
     if axis == "x":
