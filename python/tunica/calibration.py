@@ -370,7 +370,7 @@ def calibrate(names: Sequence[str], targets: Sequence[Target] | None = None,
               base: dict[str, Any] | None = None, progress: bool | Callable = True,
               diff_step: float = 1e-3, max_nfev: int = 200, nprocs: int = 1,
               correct: bool | None = None, tolerance: float = 0.01,
-              max_rounds: int = 6, xtol: float = 1e-4,
+              max_rounds: int = 6, xtol: float = 1e-3, cost_tol: float = 1e-4,
               paper_base: dict[str, Any] | None = None,
               max_indentation: float | None = None) -> FitResult:
     """Fit a subset `names` of PARAMETERS to the target curves by least squares
@@ -409,9 +409,9 @@ def calibrate(names: Sequence[str], targets: Sequence[Target] | None = None,
     tolerance : float
         The corrected fit is repeated, with the correction measured at the last fit, until
         no parameter changes by more than this fraction (or `max_rounds`).
-    xtol : float
-        least_squares' step tolerance in log space (1e-4: parameters to 0.01 %, well inside
-        what the curves determine).
+    xtol, cost_tol : float
+        least_squares' tolerances: on the step in ln p (1e-3: the parameters to about 0.1 %,
+        inside what the curves determine) and on the relative change of the cost (1e-4).
     paper_base : dict, optional
         Deck variables of the sample the fit is corrected to (default: `base` with the paper
         sample).
@@ -491,7 +491,7 @@ def calibrate(names: Sequence[str], targets: Sequence[Target] | None = None,
                 for t in targets}
         n_before = len(model.evaluations)
         sol = least_squares(fun, x, jac=jac, bounds=(lb, ub), method="trf", x_scale=1.0,
-                            max_nfev=max_nfev, xtol=xtol, ftol=1e-6)
+                            max_nfev=max_nfev, xtol=xtol, ftol=cost_tol)
         change = float(np.max(np.abs(np.expm1(sol.x - x))))
         x = sol.x
         rounds.append({"values": {n: float(v) for n, v in zip(names, np.exp(x + x_ref))},
