@@ -9,7 +9,7 @@ lambda 1.2 and to the lock. A Pareto figure (largest sigma error against time) a
 
 Slow study (some 25 runs of the paper sample, ~40 minutes on 2 cores). Each run's row is
 appended to <out>.jsonl as soon as it is done, and rows already there are not run again: an
-interrupted study started again goes on. Writes <out>.png and <out>.md (the README's table).
+interrupted study started again goes on. Writes <figures>/accuracy_<direction>.png and <out>.md (the README's table).
 """
 
 from __future__ import annotations
@@ -94,6 +94,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--direction", default="circumferential", choices=stretch.DIRECTIONS)
     parser.add_argument("--out", default="results/accuracy")
+    parser.add_argument("--figures", default="doc/figures",
+                        help="folder of the figure (the README's; made if missing)")
     parser.add_argument("--only", nargs="+", metavar="LABEL", help="run only these settings")
     parser.add_argument("--repeat", type=int, default=1, help="runs per setting, best time")
     args = parser.parse_args()
@@ -152,10 +154,12 @@ def main() -> None:
                               ylabel="largest |sigma error| at 1.1, 1.2, 1.25")
     ax.set_title(f"{args.direction} pull, paper sample: error against a tight reference run",
                  fontsize=8)
-    ax.get_figure().savefig(f"{out}.png", dpi=150)
+    png = Path(args.figures) / f"accuracy_{args.direction}.png"
+    png.parent.mkdir(parents=True, exist_ok=True)
+    ax.get_figure().savefig(png, dpi=150)
     front = plotting.pareto_front(cost, error)
     print("Pareto front: " + ", ".join(table[i][0] for i in front))
-    print(f"wrote {out}.md, {out}.png, {rows_path}")
+    print(f"wrote {out}.md, {png}, {rows_path}")
 
 
 if __name__ == "__main__":

@@ -6,7 +6,7 @@ lock, the locking stretches, and the cost (cells, time) per R.
 
     python analysis/cell_size.py [--out results/cell_size] [--radii 36 24 18 12]
 
-Slow study. Writes <out>.json and <out>.png and prints the table (the README's).
+Slow study. Writes <out>.json and <figures>/cell_size.png and prints the table (the README's).
 """
 
 from __future__ import annotations
@@ -33,6 +33,8 @@ def slice_size(direction: str, radius: float) -> dict[str, float]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", default="results/cell_size")
+    parser.add_argument("--figures", default="doc/figures",
+                        help="folder of the figure (the README's; made if missing)")
     parser.add_argument("--radii", type=float, nargs="+", default=[36, 24, 18, 12])
     args = parser.parse_args()
     out = Path(args.out)
@@ -74,9 +76,11 @@ def main() -> None:
 
     curves = [experiment.Curve(res.lam, res.sigma, f"{d[:4]}. R = {rad:g} um")
               for (d, rad), res in results.items()]
-    stress_stretch_figure_of(curves, None, f"{out}.png", "cell-size scaling, kBT ~ R^3")
+    png = Path(args.figures) / "cell_size.png"
+    png.parent.mkdir(parents=True, exist_ok=True)
+    stress_stretch_figure_of(curves, None, png, "cell-size scaling, kBT ~ R^3")
     Path(f"{out}.json").write_text(json.dumps(rows, indent=1))
-    print(f"wrote {out}.json, {out}.png")
+    print(f"wrote {out}.json, {png}")
 
 
 if __name__ == "__main__":

@@ -6,7 +6,7 @@ parameters.
     python analysis/representative_sample.py [--out results/representative_sample]
 
 Slow study (7 paper-sample and 7 representative curves per direction; ~15 minutes on 2 cores).
-Prints the table (the README's) and writes <out>.json and <out>.png. Runs are cached in
+Prints the table (the README's) and writes <out>.json and <figures>/representative_sample.png. Runs are cached in
 <out>_cache: a second call only reads them.
 """
 
@@ -31,6 +31,8 @@ AT = (1.05, 1.1, 1.15, 1.2, 1.25)
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", default="results/representative_sample")
+    parser.add_argument("--figures", default="doc/figures",
+                        help="folder of the figure (the README's; made if missing)")
     args = parser.parse_args()
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -90,10 +92,12 @@ def main() -> None:
             print(f"  {d:16s} {change:14s} largest stress error {100 * t['largest_stress_error']:+.2f}"
                   f" % at {t['at']:.3f}; lock {t['lock_predicted']:.4f} predicted, "
                   f"{t['lock_paper']:.4f} run")
-    stress_stretch_figure_of(curves, experiment.reference_curve(), f"{out}.png",
+    png = Path(args.figures) / "representative_sample.png"
+    png.parent.mkdir(parents=True, exist_ok=True)
+    stress_stretch_figure_of(curves, experiment.reference_curve(), png,
                              "paper sample and representative sample, Table 3")
     Path(f"{out}.json").write_text(json.dumps(summary, indent=1))
-    print(f"wrote {out}.json, {out}.png")
+    print(f"wrote {out}.json, {png}")
 
 
 if __name__ == "__main__":

@@ -6,7 +6,7 @@ panels and a table of d ln(sigma) / d ln(p) at lambda 1.1, 1.2, 1.25.
     python analysis/sensitivity.py [--out results/sensitivity] [--sample representative]
 
 Slow study (48 + 2 stretch curves; about 2 minutes on the representative sample). Writes
-<out>.png, <out>.json and prints the table (the README's).
+<figures>/sensitivity.png, <out>.json and prints the table (the README's).
 """
 
 from __future__ import annotations
@@ -26,6 +26,8 @@ AT = (1.1, 1.2, 1.25)
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", default="results/sensitivity")
+    parser.add_argument("--figures", default="doc/figures",
+                        help="folder of the figure (the README's; made if missing)")
     parser.add_argument("--sample", default="representative", choices=("representative", "paper"))
     args = parser.parse_args()
     out = Path(args.out)
@@ -43,7 +45,9 @@ def main() -> None:
     curves = calibration.sensitivity(model)
     deriv = calibration.log_derivatives(curves, AT)
     fig, _ = plotting.sensitivity_panels(curves)
-    fig.savefig(f"{out}.png", dpi=130)
+    png = Path(args.figures) / "sensitivity.png"
+    png.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(png, dpi=130)
     rows = [f"{'parameter':8s} {'direction':16s} " + " ".join(f"{f'lambda {a}':>11s}" for a in AT)]
     table = {}
     for (direction, name), d in sorted(deriv.items(), key=lambda kv: (kv[0][1], kv[0][0])):
@@ -53,7 +57,7 @@ def main() -> None:
     Path(f"{out}.json").write_text(json.dumps({"at": AT, "log_derivatives": table,
                                                "sample": args.sample,
                                                "wall_s": time.perf_counter() - t0}, indent=1))
-    print(f"wrote {out}.png, {out}.json ({time.perf_counter() - t0:.0f} s)")
+    print(f"wrote {png}, {out}.json ({time.perf_counter() - t0:.0f} s)")
 
 
 if __name__ == "__main__":

@@ -7,7 +7,7 @@ error of each model over 1.1-1.33.
                                     [--out results/three_models]
 
 Slow study (up to 8 paper-sample curves, ~1 minute each on 2 cores; cached in <out>_cache).
-Writes <out>_circumferential.png, <out>_axial.png and <out>.json; prints the table (the
+Writes <figures>/three_models_{circumferential,axial}.png and <out>.json; prints the table (the
 README's).
 """
 
@@ -34,6 +34,8 @@ def main() -> None:
                         help="model file of the fitted parameters (tunica-calibrate's "
                              "<out>_model.in); skipped if missing")
     parser.add_argument("--out", default="results/three_models")
+    parser.add_argument("--figures", default="doc/figures",
+                        help="folder of the figure (the README's; made if missing)")
     parser.add_argument("--lo", type=float, default=1.1)
     parser.add_argument("--hi", type=float, default=1.33)
     args = parser.parse_args()
@@ -45,6 +47,7 @@ def main() -> None:
     else:
         print(f"no fitted model file {args.fitted}: run tunica-calibrate first to include it")
     data = experiment.reference_curve()
+    Path(args.figures).mkdir(parents=True, exist_ok=True)
     table = []
     for direction in ("circumferential", "axial"):
         curves = []
@@ -67,7 +70,7 @@ def main() -> None:
             table.append(row)
         png = stress_stretch_figure_of(
             curves, data if direction == "circumferential" else None,
-            f"{out}_{direction}.png", f"paper sample, {direction} pull: the paper's three models"
+            Path(args.figures) / f"three_models_{direction}.png", f"paper sample, {direction} pull: the paper's three models"
             + ("" if direction == "circumferential" else " (no human axial data)"))
         print(f"wrote {png}")
     print(f"\n{'direction':16s} {'model':30s} {'status':10s} {'lock':>6s} {'s(1.1)':>8s} "

@@ -68,6 +68,7 @@ def main(argv: list[str] | None = None) -> int:
                         help="sample of the fit's stretch runs (representative)")
     parser.add_argument("--out", default="results/calibration/fit", help="output prefix")
     parser.add_argument("--cache", default=None, help="evaluation cache (<out>_cache)")
+    parser.add_argument("--figure", default=None, help="the report's figure (<out>.png)")
     parser.add_argument("--max-evaluations", type=int, default=200, dest="max_nfev")
     parser.add_argument("--nprocs", type=int, default=1, help="MPI ranks per stretch run")
     parser.add_argument("--max-indentation", type=float, default=None, metavar="D_OVER_R",
@@ -145,7 +146,9 @@ def main(argv: list[str] | None = None) -> int:
                 curves.append(experiment.Curve(res.lam, res.sigma, f"{label}, {t.direction}"))
         from .scenes.stretch.report import stress_stretch_figure_of
 
-        png = stress_stretch_figure_of(curves, targets[0].curve, f"{out}.png",
+        figure = Path(args.figure or f"{out}.png")
+        figure.parent.mkdir(parents=True, exist_ok=True)
+        png = stress_stretch_figure_of(curves, targets[0].curve, figure,
                                        "paper sample: Table 3 and the fitted parameters")
         print(f"wrote {png}")
     return 0
