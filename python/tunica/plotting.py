@@ -96,7 +96,7 @@ def sensitivity_panels(curves: dict, directions: Sequence[str] = ("circumferenti
 
     fig, axes = plt.subplots(len(directions), len(names), figsize=(2.6 * len(names),
                                                                     2.4 * len(directions)),
-                             sharex=True, layout="constrained", squeeze=False)
+                             sharex=True, sharey="row", layout="constrained", squeeze=False)
     cmap = plt.get_cmap("coolwarm")
     for r, direction in enumerate(directions):
         base = curves.get((direction, "", 0.0))
@@ -109,8 +109,11 @@ def sensitivity_panels(curves: dict, directions: Sequence[str] = ("circumferenti
                         lw=1, label=f"{100 * rel:+.0f} %")
             if base is not None:
                 ax.plot(base.lam, base.sigma, color="k", lw=1.5, label="Table 3")
-            ax.set_title(f"{name}, {direction[:4]}.", fontsize=8)
-            ax.set_yscale("log")
+            ax.set_title(f"{name}, {direction} pull", fontsize=8)
+            if base is not None:  # the curves end steeply at their locks: show up to ~3x
+                top = np.nanmax(base.sigma[base.lam <= base.lambda_lock]) if np.isfinite(
+                    base.lambda_lock) else np.nanmax(base.sigma)
+                ax.set_ylim(0, 1.5 * top)
             ax.grid(alpha=0.3)
             ax.tick_params(labelsize=7)
             if c == 0:
