@@ -13,4 +13,4 @@ files), ``run(...)`` and ``load(...)`` (see the stretch package), and a line in 
 from __future__ import annotations
 
 #: scene name -> module
-SCENES = {"stretch": "tunica.scenes.stretch"}
+SCENES = {"stretch": "tunica.scenes.stretch", "stent": "tunica.scenes.stent"}

@@ -1,0 +1,2 @@
+def report_main(args):
+    raise NotImplementedError
