@@ -1,10 +1,12 @@
 """Per-cell stress: from LAMMPS ``compute stress/atom`` to cylindrical components.
 
-``compute stress/atom`` gives, per atom, minus the virial in units of pressure x volume
-(kPa um^3 in ``units micro``), as six components xx yy zz xy xz yz; with no kinetic term
-(``NULL virial`` or cells at rest) the per-cell stress is ``sigma_i = -S_i / V_i`` with V_i
-a volume per cell (LAMMPS' own sign: ``S_i`` is negative in tension, ``sigma_i`` positive).
-Summed over a region of the tissue, ``sum_i S_i / V`` is the mean virial stress of the region.
+``compute stress/atom`` gives, per atom, S_ab = -W_ab (minus the per-atom virial
+W_ab = 1/2 sum over its pairs and bonds of r_a F_b; no kinetic term with ``NULL virial``) in
+units of pressure x volume (kPa um^3 in ``units micro``), as six components xx yy zz xy xz yz.
+That is the negative of the per-atom pressure tensor times a volume, i.e. a stress x volume
+with tension positive (a stretched bond pulls its ends together: W_xx = -f L / 2 < 0, S_xx > 0).
+The per-cell stress is therefore ``sigma_i = S_i / V_i`` with V_i a volume per cell; summed over
+a region of the tissue, ``sum_i S_i / V`` is the mean virial stress of the region.
 
 Volume per cell: the hexagonal close-packed lattice has ``4 sqrt(2) R^3`` per site (packing
 fraction 0.74), the default of :func:`cell_volume`: the tissue volume each cell stands for in
@@ -34,13 +36,13 @@ def cell_volume(radius: float | np.ndarray) -> float | np.ndarray:
 
 
 def per_cell_stress(stress_atom: np.ndarray, volume: float | np.ndarray) -> np.ndarray:
-    """Per-cell stress [kPa], (N, 6) in ``VOIGT`` order, from compute stress/atom (N, 6)
-    [kPa um^3] and the cell volume(s) [um^3]: sigma = -S / V."""
+    """Per-cell stress [kPa] (tension positive), (N, 6) in ``VOIGT`` order, from compute
+    stress/atom (N, 6) [kPa um^3] and the cell volume(s) [um^3]: sigma = S / V."""
     s = np.asarray(stress_atom, dtype=float).reshape(-1, 6)
     v = np.asarray(volume, dtype=float)
     if np.any(~(v > 0)):
         raise ValueError("cell volume must be positive")
-    return -s / (v[:, None] if v.ndim else v)
+    return s / (v[:, None] if v.ndim else v)
 
 
 def tensor(voigt: np.ndarray) -> np.ndarray:

@@ -49,7 +49,7 @@ class StageState:
 
     @property
     def stress(self) -> np.ndarray:
-        """Per-cell Cartesian stress -S / V [kPa], (N, 6) xx yy zz xy xz yz, V = 4 sqrt(2) R^3."""
+        """Per-cell Cartesian stress S / V [kPa] (tension positive), (N, 6) xx yy zz xy xz yz, V = 4 sqrt(2) R^3."""
         return stress.per_cell_stress(self.stress_atom, stress.cell_volume(self.radius))
 
     @property
@@ -85,13 +85,14 @@ class Profile:
 
 
 def axial_profile(state: StageState, width: float | None = None) -> Profile:
-    """Bin the cells of `state` along the tube axis by their relaxed x (bins of `width`
-    [um], default one lattice row spacing sqrt(3) R)."""
+    """Bin the cells of `state` along the tube axis by their relaxed x: bins
+    [x_min + k w, x_min + (k + 1) w) of width w = `width` [um] (default two lattice row
+    spacings, 2 sqrt(3) R: every bin holds the same rows of both layer registries)."""
     x = state.relaxed[:, 0]
-    width = width or row_spacing(float(np.median(state.radius)))
-    edges = np.arange(x.min() - 0.5 * width, x.max() + width, width)
-    k = np.clip(np.digitize(x, edges) - 1, 0, len(edges) - 2)
-    nb = len(edges) - 1
+    width = width or 2.0 * row_spacing(float(np.median(state.radius)))
+    k = np.floor((x - x.min()) / width).astype(np.int64)
+    nb = int(k.max()) + 1
+    edges = x.min() + width * np.arange(nb + 1)
     ur, hoop, inner = state.ur, state.hoop, state.layer == 0
 
     def mean(values: np.ndarray, mask: np.ndarray) -> np.ndarray:
