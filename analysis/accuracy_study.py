@@ -17,6 +17,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import resource
 import time
 from pathlib import Path
 from typing import Any
@@ -63,6 +64,14 @@ SETTINGS: dict[str, dict[str, Any]] = {
 AT = (1.1, 1.2, 1.25)
 
 
+def _cpu_seconds() -> float:
+    """CPU seconds of this process (in-process runs) and its finished children (mpiexec
+    runs): a cost that, unlike the wall time, hardly depends on what else the machine runs."""
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
+
+
 def run_one(label: str, settings: dict[str, Any], direction: str, folder: Path,
             repeat: int) -> dict[str, Any]:
     """One setting: the run (best wall time of `repeat`) and its numbers."""
@@ -71,13 +80,15 @@ def run_one(label: str, settings: dict[str, Any], direction: str, folder: Path,
     best = None
     for _ in range(repeat):
         t0 = time.perf_counter()
+        c0 = _cpu_seconds()
         res = stretch.run(direction, progress=False, nprocs=nprocs, final_dump=False,
                           restart_every=0, out=str(folder / label.replace(" ", "_").replace(
                               ",", "")), datadir=str(folder / "data"), **settings)
         wall = time.perf_counter() - t0
+        cpu = _cpu_seconds() - c0
         if best is None or wall < best[1]:
-            best = (res, wall)
-    res, wall = best
+            best = (res, wall, cpu)
+    res, wall, cpu = best
     ok = res.converged == 1
     return {"label": label, "settings": {**settings, "nprocs": nprocs}, "status": res.status,
             "cells": res.cells, "increments": int(len(res) - 1),
@@ -85,6 +96,7 @@ def run_one(label: str, settings: dict[str, Any], direction: str, folder: Path,
             "wall_to_1.2_s": float(np.interp(1.2, res.lam[ok], res.wall_total[ok],
                                              right=np.nan)),
             "wall_to_lock_s": float(res.wall_total[-1]), "wall_process_s": wall,
+            "cpu_s": cpu,
             "lock": float(res.lambda_lock),
             "sigma": {f"{a:g}": float(res.stress_at(a)) for a in AT},
             "J": {f"{a:g}": float(np.interp(a, res.lam, res.J)) for a in AT}, "out": res.out}
@@ -130,19 +142,20 @@ def main() -> None:
         table.append((label, row, err))
     # the Markdown table of the README
     lines = ["| setting | cells | sigma error at 1.1 / 1.2 / 1.25 | J error at 1.2 | lock error "
-             "| time to 1.2 | time to the lock | CG iterations |",
-             "|---|---|---|---|---|---|---|---|"]
+             "| time to 1.2 | time to the lock | CPU time | CG iterations |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for label, row, err in table:
         sig = " / ".join(f"{100 * err[f'sigma_{a:g}']:+.2f} %" for a in AT)
         lines.append(f"| {label} | {row['cells']} | {sig} | {err['J_1.2']:+.1e} | "
                      f"{err['lock']:+.4f} | {row['wall_to_1.2_s']:.1f} s | "
-                     f"{row['wall_to_lock_s']:.1f} s | {row['iterations']} |")
+                     f"{row['wall_to_lock_s']:.1f} s | {row.get('cpu_s', math.nan):.1f} s | "
+                     f"{row['iterations']} |")
     r = done["reference"]
     lines.append(f"| reference (ftol 0.01, dlambda 0.005) | {r['cells']} | sigma "
                  + " / ".join(f"{r['sigma'][f'{a:g}']:.2f}" for a in AT)
                  + f" kPa | J {r['J']['1.2']:.4f} | lock {r['lock']:.4f} | "
                    f"{r['wall_to_1.2_s']:.1f} s | {r['wall_to_lock_s']:.1f} s | "
-                   f"{r['iterations']} |")
+                   f"{r.get('cpu_s', math.nan):.1f} s | {r['iterations']} |")
     Path(f"{out}.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
     # Pareto figure: largest sigma error (floored at 1e-5 so exact-looking runs still show)
