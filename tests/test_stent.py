@@ -12,6 +12,7 @@ import pytest
 from tunica import lattice, runner, stress
 from tunica.scenes import stent
 from tunica.scenes.stent import pattern as pat
+from tunica.scenes.stent import tool_variables
 from tunica.scenes.stent.cli import group_lines
 from tunica.scenes.stent.result import read_struts
 
@@ -238,6 +239,34 @@ def test_deck_and_package_agree_on_the_stress(short_run):
     assert 0 < prof.ur_inner[peak] <= 30.0 and abs(prof.x[peak]) < 250.0
 
 
+def test_per_cell_stresses_sum_to_the_stock_virial(short_run, tmp_path):
+    """sum_i S_i of compute stress/atom (what the per-cell stresses are made of) equals
+    -V_box x the virial part of the stock compute pressure, on the deployed short tube (all six
+    components; both from the same pair and bond forces, the same state)."""
+    import tunica
+
+    values = tool_variables({**{k: str(v) for k, v in SHORT.items()}, "out": str(tmp_path / "v"),
+                             "datadir": str(short_run.out.parent / "data"), "ramp": "1",
+                             "stent_dump": "no", "ftol": "0.05", "relaxed": "no",
+                             "inputs": str(tunica.inputs_dir())})
+    lmp = tunica.lammps(cmdargs=["-nocite", "-log", "none", "-screen", "none"])
+    try:
+        for name, value in values.items():
+            lmp.command(runner.variable_command(name, value))
+        lmp.file(str(stent.deck()))
+        lmp.command("compute VirP all pressure NULL virial")
+        lmp.command("run 0 post no")
+        p = np.array(lmp.numpy.extract_compute("VirP", 0, 1), dtype=float)
+        s = np.array(lmp.numpy.extract_compute("StentS", 1, 2), dtype=float)
+        lo, hi = lmp.extract_box()[:2]
+        volume = float(np.prod(np.subtract(hi, lo)))
+    finally:
+        lmp.close()
+    total = s.sum(axis=0)
+    assert np.abs(total).max() > 0
+    np.testing.assert_allclose(total, -p * volume, rtol=1e-9, atol=1e-9 * np.abs(total).max())
+
+
 @pytest.mark.mpi
 def test_serial_equals_mpi(short_run, tmp_path):
     mpi = _run(tmp_path, "mpi", nprocs=2)
@@ -254,3 +283,19 @@ def test_bad_pattern_is_an_error(tmp_path):
         _run(tmp_path, "bad", strut_width=400)
     with pytest.raises(ValueError, match="stage1"):
         _run(tmp_path, "bad2", stage1=1.5)
+
+
+def test_report_numbers_and_figures(short_run, tmp_path):
+    from tunica.scenes.stent import report
+
+    assert short_run.inner_radius == SHORT["inner_radius"]
+    s = report.summary(short_run)
+    assert s["cells"] == len(short_run.stages[2].ids)
+    assert s["strut_cells"] == short_run.stages[2].strut.sum()
+    for k in (1, 2):
+        v = s["stages"][k]
+        assert v["hoop_max_kPa"] == pytest.approx(short_run.max_hoop(k))
+        assert v["ur_strut_um"] == pytest.approx((v["delta_um"], v["delta_um"]), abs=1e-9)
+    lines, made = report.report(short_run.out, tmp_path / "fig")
+    assert len(made) == 3 and all(p.stat().st_size > 10000 for p in made)
+    assert "sigma_tt max" in "\n".join(lines)

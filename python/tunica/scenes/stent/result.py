@@ -149,6 +149,15 @@ class StentResult:
     def status(self) -> str:
         return self.table.status
 
+    @property
+    def inner_radius(self) -> float:
+        """The tube's lumen radius R_in [um] (from the table header; nan if absent)."""
+        for line in self.table.header:
+            words = line.replace(";", " ").replace(",", " ").split()
+            if "inner_radius" in words:
+                return float(words[words.index("inner_radius") + 1])
+        return float("nan")
+
     def stage_rows(self) -> np.ndarray:
         """Indices of the table rows that end a stage (stage 0 included)."""
         st, sub = self.table["stage"], self.table["sub"]
