@@ -29,7 +29,7 @@ message(STATUS "LAMMPS wheel: ${LAMMPS_PYDIR}; MPICH: ${MPICH_PREFIX}")
 
 add_library(tunicaplugin MODULE
   src/tunica_plugin.cpp src/pair_tunica.cpp src/bond_tunica_wlc.cpp
-  src/compute_tunica_wlc.cpp src/fix_tunica_contacts.cpp src/tunica_frame.cpp
+  src/compute_tunica_wlc.cpp src/compute_tunica_stiffness.cpp src/fix_tunica_contacts.cpp src/tunica_frame.cpp
   src/tunica_command.cpp src/fix_tunica_run.cpp)
 # LAMMPS loads only files named *plugin.so from LAMMPS_PLUGIN_PATH. Only the registration
 # function is exported, so a second build loaded into the same process cannot mix with this one

@@ -3,6 +3,7 @@
    expects (see the LAMMPS manual, "Writing plugins"). */
 
 #include "bond_tunica_wlc.h"
+#include "compute_tunica_stiffness.h"
 #include "compute_tunica_wlc.h"
 #include "fix_tunica_contacts.h"
 #include "fix_tunica_run.h"
@@ -58,6 +59,10 @@ static Fix *fix_tunica_run_creator(LAMMPS *lmp, int narg, char **arg)
   return new FixTunicaRun(lmp, narg, arg);
 }
 static Command *tunica_command_creator(LAMMPS *lmp) { return new TunicaCommand(lmp); }
+static Compute *compute_tunica_stiffness_creator(LAMMPS *lmp, int narg, char **arg)
+{
+  return new ComputeTunicaStiffness(lmp, narg, arg);
+}
 static Compute *compute_tunica_wlc_creator(LAMMPS *lmp, int narg, char **arg)
 {
   return new ComputeTunicaWLC(lmp, narg, arg);
@@ -152,6 +157,9 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       (lammpsplugin_factory1 *) &tunica_command_creator);
   add("compute", "tunica/wlc", "statistics of bond tunica/wlc (bonds past zcont, largest z)",
       (lammpsplugin_factory2 *) &compute_tunica_wlc_creator);
+  add("compute", "tunica/stiffness",
+      "Gershgorin bound on the largest stiffness eigenvalue (stable time step of dynamics)",
+      (lammpsplugin_factory2 *) &compute_tunica_stiffness_creator);
   define_inputs_variable(static_cast<LAMMPS *>(lmp));
   follow_the_launcher();
   Tunica::install_signal_handlers();
