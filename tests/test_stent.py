@@ -16,10 +16,14 @@ from tunica.scenes.stent import tool_variables
 from tunica.scenes.stent.cli import group_lines
 from tunica.scenes.stent.result import read_struts
 
-#: a short thin tube (2 layers, 300 um lumen, 700 um long, ~600 cells) with a 2-ring stent
-#: whose struts end about 100 um before each end of the tube
-SHORT = dict(inner_radius=300, thickness=140, length=700, rings=2, crowns=3, ring_height=150,
-             link_length=100, links=2, strut_width=90)
+#: a short thin tube (2 layers, 200 um lumen, 520 um long, 350 cells) with a 2-ring stent of
+#: 3 crowns; the strut cells end about 55 um (1.5 rows) before the last cells of the tube;
+#: the struts go to u_r = 10 and 20 um
+SHORT = dict(inner_radius=200, thickness=140, length=520, rings=2, crowns=3, ring_height=120,
+             link_length=80, links=2, strut_width=90)
+#: the tolerances of the short runs: dynamics to a largest force component of 0.5 nN (time
+#: step 0.9 x the Gershgorin bound), the minimize check and the minimize drive to 0.05 nN
+TOL = dict(ftol=0.05, dyn_ftol=0.5, dt_safety=0.9)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -166,13 +170,14 @@ def test_group_lines_round_trip(tmp_path):
 # the scene on a short thin tube
 # ---------------------------------------------------------------------------------------------
 def _run(tmp_path, name, nprocs=1, **kw):
-    values = {**SHORT, "out": tmp_path / name, "datadir": tmp_path / "data", "relaxed": "no",
-              "ftol": 0.05, **kw}
+    values = {**SHORT, **TOL, "out": tmp_path / name, "datadir": tmp_path / "data",
+              "relaxed": "no", **kw}
     return stent.run(nprocs=nprocs, progress=False, in_process=nprocs == 1, **values)
 
 
 @pytest.fixture(scope="module")
 def short_run(tmp_path_factory):
+    """The default drive: over-damped dynamics, checked by minimize."""
     return _run(tmp_path_factory.mktemp("stent"), "serial")
 
 
@@ -191,10 +196,14 @@ def test_struts_end_at_the_prescribed_radius(short_run):
         np.testing.assert_allclose(st.position[st.strut, 0], st.relaxed[st.strut, 0],
                                    atol=1e-9)
     rows = res.stage_rows()
-    np.testing.assert_allclose(res.table["ur_strut_min_um"][rows], [0, 15, 30], atol=1e-9)
-    np.testing.assert_allclose(res.table["ur_strut_max_um"][rows], [0, 15, 30], atol=1e-9)
+    assert list(res.table["sub"][rows]) == [0, 1, 1]  # one row per dynamics stage
+    np.testing.assert_allclose(res.table["ur_strut_min_um"][rows], [0, 10, 20], atol=1e-9)
+    np.testing.assert_allclose(res.table["ur_strut_max_um"][rows], [0, 10, 20], atol=1e-9)
     assert np.all(res.table["converged"] == 1)
-    assert np.all(res.table["fmax_nN"] <= 0.05)
+    assert res.table["fmax_nN"][0] <= TOL["ftol"]        # the relaxation (minimize)
+    assert np.all(res.table["fmax_nN"][1:] <= TOL["dyn_ftol"])
+    # a ramp and a hold: more steps than ramp_time / dt alone
+    assert np.all(res.table["iters"][1:] > 200 / 0.25)
 
 
 def test_ends_are_free_and_follow(short_run):
@@ -202,16 +211,33 @@ def test_ends_are_free_and_follow(short_run):
     st = res.stages[2]
     assert 0 < st.strut.sum() < (st.layer == 0).sum()
     x = st.relaxed[:, 0]
-    ends = (x < x.min() + 40) | (x > x.max() - 40)
+    ends = (x < x.min() + 40) | (x > x.max() - 40)  # the last two rows of cells at either end
     assert ends.sum() > 0 and not np.any(st.strut & ends)
     # the end cells moved (they are free): on average outward, but not as a rigid ring (a
-    # few crowns make the free end polygonal: some of its cells move inward)
+    # few crowns make the free end polygonal)
     disp = np.linalg.norm(st.position[ends] - st.relaxed[ends], axis=1)
     assert disp.min() > 0.1 and st.ur[ends].mean() > 0
     assert st.ur[ends].std() > 0.1
-    # no force holds them: the free cells (ends included) are at equilibrium to ftol, which
-    # the table reports for all cells but the struts
-    assert res.table["fmax_nN"][-1] <= 0.05
+    # and no force holds them: the minimize check from the dynamics end state (all cells but
+    # the struts free) moves no cell by more than a small fraction of the 20 um deployment
+    chk = res.check
+    assert list(chk["stage"]) == [1, 2] and np.all(chk["converged"] == 1)
+    assert np.all(chk["fmax_min_nN"] <= TOL["ftol"])
+    assert np.all(chk["dx_max_um"] < 0.1) and np.all(chk["dx_rms_um"] < 0.01)
+    np.testing.assert_allclose(chk["stt_max_min_kPa"], chk["stt_max_dyn_kPa"], rtol=1e-3)
+    np.testing.assert_allclose(chk["stt_max_dyn_kPa"], res.table["stt_max_kPa"][1:], rtol=1e-12)
+
+
+def test_dynamics_end_states_are_the_minimize_equilibria(short_run, tmp_path):
+    """The drive minimize (a static equilibrium after every sub-step) reaches the same stage
+    end states as the dynamics: an independent path to the same equilibria."""
+    res = _run(tmp_path, "minimize", drive="minimize")
+    assert np.all(res.table["converged"] == 1)
+    for k in (1, 2):
+        a, b = short_run.stages[k], res.stages[k]
+        assert np.array_equal(a.ids, b.ids)
+        np.testing.assert_allclose(b.position, a.position, atol=0.1)
+        np.testing.assert_allclose(b.hoop, a.hoop, atol=2e-3 * np.abs(a.hoop).max())
 
 
 def test_deck_and_package_agree_on_the_stress(short_run):
@@ -226,7 +252,7 @@ def test_deck_and_package_agree_on_the_stress(short_run):
     mean = [short_run.stages[k].hoop.mean() for k in (0, 1, 2)]
     assert mean[0] < mean[1] < mean[2]
     # the axial profile: bins of the relaxed x that hold every cell once; the largest mean
-    # u_r of the inner layer is in the stented part, below the struts' 30 um
+    # u_r of the inner layer is in the stented part, about the struts' 20 um
     st = short_run.stages[2]
     prof = short_run.profile(2, width=100.0)
     assert prof.count.sum() == len(st.ids)
@@ -236,7 +262,7 @@ def test_deck_and_package_agree_on_the_stress(short_run):
     assert prof.hoop_max[0] == pytest.approx(st.hoop[first].max(), rel=1e-12)
     assert prof.ur_inner[0] == pytest.approx(st.ur[first & (st.layer == 0)].mean(), rel=1e-12)
     peak = np.nanargmax(prof.ur_inner)
-    assert 0 < prof.ur_inner[peak] <= 30.0 and abs(prof.x[peak]) < 250.0
+    assert 10.0 < prof.ur_inner[peak] <= 22.0 and abs(prof.x[peak]) < 200.0
 
 
 def test_per_cell_stresses_sum_to_the_stock_virial(short_run, tmp_path):
@@ -247,6 +273,7 @@ def test_per_cell_stresses_sum_to_the_stock_virial(short_run, tmp_path):
 
     values = tool_variables({**{k: str(v) for k, v in SHORT.items()}, "out": str(tmp_path / "v"),
                              "datadir": str(short_run.out.parent / "data"), "ramp": "1",
+                             "drive": "minimize",
                              "stent_dump": "no", "ftol": "0.05", "relaxed": "no",
                              "inputs": str(tunica.inputs_dir())})
     lmp = tunica.lammps(cmdargs=["-nocite", "-log", "none", "-screen", "none"])

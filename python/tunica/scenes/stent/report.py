@@ -75,7 +75,15 @@ def summary(res: StentResult) -> dict:
             "fmax_nN": float(t["fmax_nN"][row]) if row is not None else float("nan"),
             "wall_s": float(t["wall_total_s"][row]) if row is not None else float("nan"),
         }
-    out["iterations"] = int(np.sum(t["iters"])) if len(t) else 0
+    out["iterations"] = int(np.sum(t["iters"][1:])) if len(t) else 0
+    out["drive"] = "dynamics" if res.check is not None or "drive dynamics" in " ".join(
+        t.header) else "minimize"
+    out["unit"] = "dynamics steps" if out["drive"] == "dynamics" else "minimizer iterations"
+    out["check"] = {}
+    if res.check is not None:
+        c = res.check
+        for i, k in enumerate(c["stage"].astype(int)):
+            out["check"][int(k)] = {name: float(c[name][i]) for name in c.names if name != "stage"}
     return out
 
 
@@ -83,7 +91,8 @@ def summary_lines(res: StentResult) -> list[str]:
     """:func:`summary` as text lines."""
     s = summary(res)
     lines = [f"stent run {res.out}: status {res.status}, {s['cells']} cells, "
-             f"{s['strut_cells']} under the struts, {s['iterations']} minimizer iterations"]
+             f"{s['strut_cells']} under the struts, {s['iterations']} {s['unit']} "
+             f"(drive {s['drive']})"]
     for k, v in s["stages"].items():
         c = v["hoop_max_cell"]
         lines.append(
@@ -97,6 +106,13 @@ def summary_lines(res: StentResult) -> list[str]:
             f"{v['hoop_mean_kPa']:.4g}, min {v['hoop_min_kPa']:.4g}, inner-layer mean "
             f"{v['hoop_inner_mean_kPa']:.4g}, outer-layer mean {v['hoop_outer_mean_kPa']:.4g} kPa;"
             f" fmax {v['fmax_nN']:.3g} nN, wall clock {v['wall_s']:.0f} s")
+        if k in s["check"]:
+            c = s["check"][k]
+            lines.append(
+                f"    minimize check: {c['iters']:.0f} iterations to fmax {c['fmax_min_nN']:.3g} "
+                f"nN; cells moved by at most {c['dx_max_um']:.3g} um (rms {c['dx_rms_um']:.3g}),"
+                f" sigma_tt by at most {c['dstt_max_kPa']:.3g} kPa; largest sigma_tt "
+                f"{c['stt_max_min_kPa']:.5g} kPa")
     return lines
 
 

@@ -137,11 +137,13 @@ def read_stage(path: str | Path, stage: int, strut_ids: np.ndarray) -> StageStat
 @dataclass
 class StentResult:
     """A stent run: the table (columns as in protocols/stent/row.in), the stage states, the
-    strut cell IDs, status and wall time [s]."""
+    minimize check of the dynamics end states (``<out>_check.dat``, protocols/stent/check.in;
+    None without), the strut cell IDs, status and wall time [s]."""
 
     out: Path
     table: formats.Table
     stages: dict[int, StageState] = field(default_factory=dict)
+    check: formats.Table | None = None
     strut_ids: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
     wall: float = float("nan")
 
@@ -179,7 +181,9 @@ def load(out: str | Path) -> StentResult:
     table = formats.read_table(out.with_name(out.name + ".dat"))
     struts_file = out.with_name(out.name + "_struts.in")
     strut_ids = read_struts(struts_file) if struts_file.is_file() else np.zeros(0, np.int64)
-    result = StentResult(out=out, table=table, strut_ids=strut_ids)
+    check_file = out.with_name(out.name + "_check.dat")
+    check = formats.read_table(check_file) if check_file.is_file() else None
+    result = StentResult(out=out, table=table, strut_ids=strut_ids, check=check)
     for k in (0, 1, 2):
         dump = out.with_name(f"{out.name}_stage{k}.dump")
         if dump.is_file():
