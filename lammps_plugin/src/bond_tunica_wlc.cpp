@@ -35,7 +35,7 @@ BondTunicaWLC::BondTunicaWLC(LAMMPS *lmp) : Bond(lmp)
 
 BondTunicaWLC::~BondTunicaWLC()
 {
-  memory->destroy(wcache);
+  memory->sfree(wcache);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(kbt_c);
@@ -75,67 +75,73 @@ inline double BondTunicaWLC::weight(int i1, int i2, int type) const
 void BondTunicaWLC::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  const int evmode = evflag ? (eflag ? 2 : 1) : 0;
-  if (any_aniso) {
-    if (evmode == 0) eval<true, 0>();
-    else if (evmode == 1) eval<true, 1>();
-    else eval<true, 2>();
-  } else {
-    if (evmode == 0) eval<false, 0>();
-    else if (evmode == 1) eval<false, 1>();
-    else eval<false, 2>();
-  }
+  // global energy alone (what minimize asks for at every evaluation) is summed in the loop;
+  // per-atom energy or any virial go through ev_tally
+  int evmode = evflag ? (eflag_either ? 2 : 1) : 0;
+  if (evmode == 2 && eflag_global && !eflag_atom && !vflag_either) evmode = 3;
+  update_cache();
+  if (evmode == 0) eval<0>();
+  else if (evmode == 1) eval<1>();
+  else if (evmode == 2) eval<2>();
+  else eval<3>();
 }
 
-void BondTunicaWLC::update_weights()
+void BondTunicaWLC::update_cache()
 {
   const int nbondlist = neighbor->nbondlist;
   if (neighbor->ncalls == wcache_calls && nbondlist == wcache_n) return;
   if (nbondlist > wcache_max) {
-    wcache_max = nbondlist;
-    memory->destroy(wcache);
-    memory->create(wcache, wcache_max, "bond:wcache");
+    wcache_max = nbondlist + nbondlist / 8;
+    memory->sfree(wcache);
+    wcache = (BondConst *) memory->smalloc(sizeof(BondConst) * wcache_max, "bond:wcache");
   }
   int **bondlist = neighbor->bondlist;
-  for (int n = 0; n < nbondlist; n++)
-    wcache[n] = weight(bondlist[n][0], bondlist[n][1], bondlist[n][2]);
+  const double *const radius = atom->radius;
+  for (int n = 0; n < nbondlist; n++) {
+    const int i1 = bondlist[n][0], i2 = bondlist[n][1], type = bondlist[n][2];
+    const double wcirc = weight(i1, i2, type);
+    const double radsum = radius[i1] + radius[i2];
+    BondConst &b = wcache[n];
+    b.lmax = interpolate(lmax_c[type], lmax_x[type], wcirc) * radsum;
+    b.inv_lmax = 1.0 / b.lmax;
+    b.kbt = interpolate(kbt_c[type], kbt_x[type], wcirc);
+    b.u0 = wlc<true>(radsum, b.lmax, b.inv_lmax, b.kbt, zcont).u;
+  }
   wcache_n = nbondlist;
   wcache_calls = neighbor->ncalls;
 }
 
-template <bool ANISO, int EVMODE> void BondTunicaWLC::eval()
+template <int EVMODE> void BondTunicaWLC::eval()
 {
   double **x = atom->x;
   double **f = atom->f;
-  const double *const radius = atom->radius;
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;
+  const double *const radius = atom->radius;
+  constexpr bool ENERGY = EVMODE >= 2;
 
-  if (ANISO) update_weights();
-  double nbeyond = 0.0, zmax = 0.0;
+  // EVMODE 3: the energy, added in the order and with the halves ev_tally would add it (so the
+  // sum is the same to the last bit)
+  double nbeyond = 0.0, zmax = 0.0, esum = energy;
   for (int n = 0; n < nbondlist; n++) {
     const int i1 = bondlist[n][0];
     const int i2 = bondlist[n][1];
-    const int type = bondlist[n][2];
+    const BondConst &b = wcache[n];
 
     const double delx = x[i1][0] - x[i2][0];
     const double dely = x[i1][1] - x[i2][1];
     const double delz = x[i1][2] - x[i2][2];
     const double r = std::sqrt(delx * delx + dely * dely + delz * delz);
-    const double radsum = radius[i1] + radius[i2];
-    const double wcirc = ANISO ? wcache[n] : 0.0;
-    const double lmax = interpolate(lmax_c[type], lmax_x[type], wcirc) * radsum;
-    const double kbt = interpolate(kbt_c[type], kbt_x[type], wcirc);
-    const WLCForce fe = wlc<EVMODE == 2>(r, lmax, kbt, zcont);
+    const WLCForce fe = wlc<ENERGY>(r, b.lmax, b.inv_lmax, b.kbt, zcont);
 
     // statistics count each bond once, also when newton off duplicates it across ranks
-    const double share = (newton_bond || (i1 < nlocal && i2 < nlocal)) ? 1.0 : 0.5;
-    const double z = r / lmax;
+    const bool both = newton_bond || (i1 < nlocal && i2 < nlocal);
+    const double z = r * b.inv_lmax;
     if (z > zmax) zmax = z;
-    if (fe.beyond) nbeyond += share;
-    if (check_start) check_length(i1, i2, type, r, lmax, radsum);
+    if (fe.beyond) nbeyond += both ? 1.0 : 0.5;
+    if (check_start) check_length(i1, i2, bondlist[n][2], r, b.lmax, radius[i1] + radius[i2]);
     if (zerror > 0.0 && z > zerror)
       error->one(FLERR, "bond tunica/wlc: bond between atoms {} and {} stretched to z = x/lmax "
                         "= {} beyond zerror = {}", atom->tag[i1], atom->tag[i2], z, zerror);
@@ -151,12 +157,21 @@ template <bool ANISO, int EVMODE> void BondTunicaWLC::eval()
       f[i2][1] -= dely * fbond;
       f[i2][2] -= delz * fbond;
     }
-    if (EVMODE) {
-      // zero energy at contact, x = Ri + Rj: keeps the total energy well scaled
-      const double ebond = (EVMODE == 2) ? fe.u - wlc<true>(radsum, lmax, kbt, zcont).u : 0.0;
+    // zero energy at contact, x = Ri + Rj: keeps the total energy well scaled
+    if constexpr (EVMODE == 3) {
+      const double ebond = fe.u - b.u0;
+      if (newton_bond) {
+        esum += ebond;
+      } else {
+        if (i1 < nlocal) esum += 0.5 * ebond;
+        if (i2 < nlocal) esum += 0.5 * ebond;
+      }
+    } else if constexpr (EVMODE != 0) {
+      const double ebond = ENERGY ? fe.u - b.u0 : 0.0;
       ev_tally(i1, i2, nlocal, newton_bond, ebond, fbond, delx, dely, delz);
     }
   }
+  if (EVMODE == 3) energy = esum;
   nbeyond_local = nbeyond;
   zmax_local = zmax;
   check_start = 0;
@@ -191,6 +206,7 @@ void BondTunicaWLC::check_length(int i1, int i2, int type, double r, double lmax
 
 void BondTunicaWLC::settings(int narg, char **arg)
 {
+  wcache_calls = -1;
   zcont = 0.95;
   zerror = 0.0;
   // a new frame, but the reference box stays the one recorded at the first run: redefining
@@ -245,6 +261,7 @@ void BondTunicaWLC::coeff(int narg, char **arg)
                         "bonded cells start touching, at ratio 1)", arg[0], names[k], v[k]);
 
   check_start = 1;    // new coefficients: check the bonds against lmax at the next run
+  wcache_calls = -1;
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
     kbt_c[i] = v[0];

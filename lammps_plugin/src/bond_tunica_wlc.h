@@ -39,15 +39,22 @@ class BondTunicaWLC : public Bond {
   int check_start;    // check every bond against lmax in the first compute() of a run
   Tunica::Frame frame;
 
-  // orientation weights of the bond list, constant per bond: recomputed only when the
-  // neighbour build (which rebuilds the bond list) has run again
-  double *wcache;
+  // what is constant per bond of the bond list: its interpolated lmax (a length), 1 / lmax,
+  // kBT and the energy at x = Ri + Rj (the zero of the bond energy); recomputed only when the
+  // neighbour build (which rebuilds the bond list) has run again, or after settings, coeff and
+  // init_style (wcache_calls = -1)
+  struct BondConst {
+    double lmax, inv_lmax, kbt, u0;
+  };
+  BondConst *wcache;
   int wcache_max, wcache_n;
   bigint wcache_calls;
 
   void allocate();
-  void update_weights();
-  template <bool ANISO, int EVMODE> void eval();
+  void update_cache();
+  // EVMODE: 0 none; 1 virial (ev_tally); 2 energy and virial (ev_tally); 3 global energy
+  // only, summed in the loop (what minimize asks for at every evaluation)
+  template <int EVMODE> void eval();
   inline double weight(int i1, int i2, int type) const;
   void check_length(int i1, int i2, int type, double r, double lmax, double radsum) const;
 };

@@ -31,6 +31,12 @@ PairTunica::PairTunica(LAMMPS *lmp) : Pair(lmp)
   any_aniso = 0;
   check_reference = 0;
   contacts = nullptr;
+  wcache = nullptr;
+  woffset = nullptr;
+  wcache_max = 0;
+  woffset_max = 0;
+  wcache_calls = -1;
+  wcache_inum = -1;
   // one contact state per instance, so that two tunica sub-styles of pair hybrid keep theirs
   contact_id = "TUNICA_CONTACTS_" + std::to_string(instance_me);
   // thermo access via compute pair: [1] pairs in contact, [2] pairs on a guard or
@@ -44,6 +50,8 @@ PairTunica::PairTunica(LAMMPS *lmp) : Pair(lmp)
 PairTunica::~PairTunica()
 {
   delete[] pvector;
+  memory->destroy(wcache);
+  memory->destroy(woffset);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -132,24 +140,75 @@ void PairTunica::check_references()
   }
 }
 
+// The orientation weights of the neighbour list's entries, recomputed only when the list was
+// rebuilt. Between two builds the entries, the indices of their ghost atoms and those atoms'
+// reference positions (communicated with the ghosts at the build) do not change.
+void PairTunica::update_weights()
+{
+  const int inum = list->inum;
+  if (neighbor->ncalls == wcache_calls && inum == wcache_inum) return;
+  const int *const ilist = list->ilist;
+  const int *const numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  if (inum + 1 > woffset_max) {
+    woffset_max = inum + 1;
+    memory->destroy(woffset);
+    memory->create(woffset, woffset_max, "pair:woffset");
+  }
+  bigint total = 0;
+  for (int ii = 0; ii < inum; ii++) {
+    if (total > MAXSMALLINT)
+      error->one(FLERR, "pair tunica: too many neighbour-list entries on one rank for the "
+                        "weight cache ({})", total);
+    woffset[ii] = (int) total;
+    total += numneigh[ilist[ii]];
+  }
+  woffset[inum] = (int) total;
+  if (total > wcache_max) {
+    wcache_max = total + total / 8;
+    memory->destroy(wcache);
+    memory->create(wcache, wcache_max, "pair:wcache");
+  }
+  double **xref = atom->darray[xref_index];
+  const int *const type = atom->type;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int *const jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    double *const w = wcache + woffset[ii];
+    const Coeff *const ci = coeffs[type[i]];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      w[jj] = ci[type[j]].aniso ? frame.weight(xref[i], xref[j]) : 0.0;
+    }
+  }
+  wcache_calls = neighbor->ncalls;
+  wcache_inum = inum;
+}
+
 void PairTunica::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   if (check_reference) check_references();
+  if (any_aniso) update_weights();
   with_model(model, [this](auto m) { dispatch_eval<decltype(m)>(); });
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
 template <class MODEL> void PairTunica::dispatch_eval()
 {
-  const int evmode = evflag ? (eflag_either ? 2 : 1) : 0;
+  // global energy alone (minimize, thermo pe) is summed in the loop; per-atom energy or any
+  // virial but the F.r one (vflag_fdotr, after the loop) go through ev_tally
+  int evmode = evflag ? (eflag_either ? 2 : 1) : 0;
+  if (evmode == 2 && eflag_global && !eflag_atom && !vflag_either) evmode = 3;
   // a model with a contact state takes no dynamic wlc (init_style refuses it)
   const bool wlc = !MODEL::history && wlc_dynamic;
   auto run = [&](auto aniso, auto w) {
     constexpr bool A = decltype(aniso)::value, W = decltype(w)::value;
     if (evmode == 0) eval<MODEL, A, W, 0>();
     else if (evmode == 1) eval<MODEL, A, W, 1>();
-    else eval<MODEL, A, W, 2>();
+    else if (evmode == 2) eval<MODEL, A, W, 2>();
+    else eval<MODEL, A, W, 3>();
   };
   using T = std::true_type;
   using F = std::false_type;
@@ -168,7 +227,6 @@ template <class MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
   double **f = atom->f;
   const double *const radius = atom->radius;
   const int *const type = atom->type;
-  double **xref = ANISO ? atom->darray[xref_index] : nullptr;
   const int nlocal = atom->nlocal;
   const int np = nparam();
   // a history model uses a newton-off list: both ranks of a pair that spans them evaluate it
@@ -187,6 +245,10 @@ template <class MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
 
   int ncontact_local = 0, nbeyond_local = 0;    // pairs with j owned, or counted once (newton)
   int ncontact_ghost = 0, nbeyond_ghost = 0;    // pairs with a ghost j under newton off
+  constexpr bool ENERGY = EVMODE >= 2;
+  // EVMODE 3: the energy, added in the order and with the halves ev_tally would add it (so the
+  // sum is the same to the last bit)
+  double esum = eng_vdwl;
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -196,6 +258,7 @@ template <class MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
     const int *const jlist = firstneigh[i];
     const int jnum = numneigh[i];
     double fxtmp = 0.0, fytmp = 0.0, fztmp = 0.0;
+    const double *const wi = ANISO ? wcache + woffset[ii] : nullptr;
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
@@ -212,7 +275,7 @@ template <class MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
         if (rsq >= range * range) continue;
       }
       const double r = std::sqrt(rsq);
-      const double wcirc = (ANISO && c.aniso) ? frame.weight(xref[i], xref[j]) : 0.0;
+      const double wcirc = ANISO ? wi[jj] : 0.0;
       const PairGeometry g(r, radi, radj);
       Params q;
       interpolate(c, np, wcirc, q);
@@ -226,7 +289,7 @@ template <class MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
         if (j < nlocal) state->mark(j, tag[i]);
       }
       double evdwl;
-      const double fmag = pair_force<MODEL, WLC, EVMODE == 2>(
+      const double fmag = pair_force<MODEL, WLC, ENERGY>(
           g, q, evdwl, once ? ncontact_local : ncontact_ghost, once ? nbeyond_local : nbeyond_ghost);
       // coincident centres have no direction: no force rather than inf * 0
       const double fpair = (r > 0.0) ? fmag / r : 0.0;
@@ -239,12 +302,22 @@ template <class MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
         f[j][1] -= dely * fpair;
         f[j][2] -= delz * fpair;
       }
-      if (EVMODE) ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, delx, dely, delz);
+      if constexpr (EVMODE == 3) {
+        if (newton_pair) {
+          esum += evdwl;
+        } else {
+          esum += 0.5 * evdwl;    // i is local
+          if (j < nlocal) esum += 0.5 * evdwl;
+        }
+      } else if constexpr (EVMODE != 0) {
+        ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, delx, dely, delz);
+      }
     }
     f[i][0] += fxtmp;
     f[i][1] += fytmp;
     f[i][2] += fztmp;
   }
+  if (EVMODE == 3) eng_vdwl = esum;
   if (HISTORY) state->end_update(nbroken_now);
   pvector[0] = ncontact_local + 0.5 * ncontact_ghost;
   pvector[1] = nbeyond_local + 0.5 * nbeyond_ghost;
@@ -303,6 +376,7 @@ void PairTunica::settings(int narg, char **arg)
   }
   model = newmodel;
   wlc_dynamic = newwlc;
+  wcache_calls = -1;    // the frame may have changed
   no_virial_fdotr_compute = 0;    // set again by init_style for a history model
   // a redefined history style starts from the geometric contact rule again
   if (info().history) {
@@ -380,6 +454,7 @@ void PairTunica::coeff(int narg, char **arg)
       count++;
     }
   if (count == 0) error->all(FLERR, "pair_coeff {} {}: no atom type pairs selected", arg[0], arg[1]);
+  wcache_calls = -1;    // which type pairs are anisotropic may have changed
 }
 
 /* ---------------------------------------------------------------------- */
@@ -426,6 +501,7 @@ void PairTunica::init_style()
     Tunica::check_references_in_box(lmp, frame, xref_index, "pair tunica");
   }
   check_reference = any_aniso;
+  wcache_calls = -1;    // new run: weights from the list of its setup (the reference may be new)
 
   if (info().history) {
     if (!atom->tag_enable)
@@ -636,5 +712,6 @@ void *PairTunica::extract(const char *str, int &dim)
 double PairTunica::memory_usage()
 {
   const double n = atom->ntypes + 1;
-  return Pair::memory_usage() + n * n * (sizeof(Coeff) + sizeof(int) + sizeof(double));
+  return Pair::memory_usage() + n * n * (sizeof(Coeff) + sizeof(int) + sizeof(double)) +
+      (double) wcache_max * sizeof(double) + (double) woffset_max * sizeof(int);
 }

@@ -45,11 +45,25 @@ class PairTunica : public Pair {
   class FixTunicaContacts *contacts;    // contact state of a history model, else nullptr
   std::string contact_id;    // its fix ID: TUNICA_CONTACTS_<instance>, or the one in a restart
 
+  // reference orientation weights |cos alpha| of the neighbour-list entries, constant per pair:
+  // computed when the neighbour list has been rebuilt (neighbor->ncalls changed), or after
+  // settings/coeff/init_style (wcache_calls = -1); entry jj of local atom ilist[ii] is
+  // wcache[woffset[ii] + jj]
+  double *wcache;
+  int *woffset;
+  bigint wcache_max;
+  int woffset_max;
+  bigint wcache_calls;
+  int wcache_inum;
+  void update_weights();
+
   const Tunica::ModelInfo &info() const { return Tunica::registry()[model]; }
   int nparam() const;    // coefficients per direction: model + attraction
 
   virtual void allocate();
   void check_references();
+  // EVMODE: 0 no energy or virial; 1 virial (ev_tally); 2 energy and virial (ev_tally);
+  // 3 global energy only, summed in the loop (what minimize asks for at every evaluation)
   template <class MODEL, bool ANISO, bool WLC, int EVMODE> void eval();
   template <class MODEL> void dispatch_eval();
   template <class MODEL, bool WLC>

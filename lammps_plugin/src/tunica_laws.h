@@ -85,7 +85,8 @@ inline double neohookean_g(double t)
 }
 
 // Neo-Hookean Hertz, exact (paper 2.1). With b = 3 pi Rt / 4 and t = a / b the force is
-// F = (8 C a^3 / (3 Rt)) [1 + 1/(1-t) + 1/(1-t)^2], which has a pole at t = 1. Beyond
+// F = (8 C a^3 / (3 Rt)) [1 + 1/(1-t) + 1/(1-t)^2], which has a pole at t = 1; the energy is
+// U = (16 C b^5 / (3 Rt^2)) g(t). Beyond
 // t = tguard (reachable only for strongly unequal radii) the force continues linearly in d
 // with the slope it has at tguard (C1), and the energy follows.
 template <bool ENERGY>
@@ -93,27 +94,34 @@ inline ForceEnergy neohookean(double d, double rt, double c, double tguard)
 {
   ForceEnergy r;
   if (d <= 0.0) return r;
+  // keep the rounding of force and energy (the minimiser's path, and so the baseline curves,
+  // depend on the last bits)
   const double b = 0.75 * PI * rt;
   const double k = 8.0 * c / (3.0 * rt);
   const double t = std::sqrt(rt * d) / b;
-  const double tt = (t <= tguard) ? t : tguard;
-  const double w = 1.0 - tt;
-  const double h = 1.0 + 1.0 / w + 1.0 / (w * w);
-  const double a = tt * b;
-  const double fa = k * a * a * a * h;
-  const double ua = ENERGY ? 16.0 * c * b * b * b * b * b / (3.0 * rt * rt) * neohookean_g(tt) : 0.0;
   if (t <= tguard) {
-    r.f = fa;
-    r.u = ua;
+    const double w = 1.0 - t;
+    const double h = 1.0 + 1.0 / w + 1.0 / (w * w);
+    const double a = t * b;
+    r.f = k * a * a * a * h;
+    if (ENERGY) r.u = 16.0 * c * b * b * b * b * b / (3.0 * rt * rt) * neohookean_g(t);
     return r;
   }
+  const double tt = tguard;
+  const double w = 1.0 - tt;
+  const double h = 1.0 + 1.0 / w + 1.0 / (w * w);
+  const double ag = tt * b;
+  const double fa = k * ag * ag * ag * h;
   // slope dF/dd at the guard: dF/da * da/dd, da/dd = Rt / (2a)
   const double dh = 1.0 / (w * w) + 2.0 / (w * w * w);
-  const double dfda = k * (3.0 * a * a * h + a * a * a * dh / b);
-  const double slope = dfda * rt / (2.0 * a);
-  const double dd = d - a * a / rt;
+  const double dfda = k * (3.0 * ag * ag * h + ag * ag * ag * dh / b);
+  const double slope = dfda * rt / (2.0 * ag);
+  const double dd = d - ag * ag / rt;
   r.f = fa + slope * dd;
-  if (ENERGY) r.u = ua + fa * dd + 0.5 * slope * dd * dd;
+  if (ENERGY) {
+    const double ua = 16.0 * c * b * b * b * b * b / (3.0 * rt * rt) * neohookean_g(tt);
+    r.u = ua + fa * dd + 0.5 * slope * dd * dd;
+  }
   r.beyond = true;
   return r;
 }
@@ -152,11 +160,11 @@ struct WLCForce : ForceEnergy {
   double f_over_x = 0.0;
 };
 
+// the same with 1 / lmax given (the bond style keeps it per bond)
 template <bool ENERGY>
-inline WLCForce wlc(double x, double lmax, double kbt, double zcont)
+inline WLCForce wlc(double x, double lmax, double inv_lmax, double kbt, double zcont)
 {
   WLCForce r;
-  const double inv_lmax = 1.0 / lmax;
   const double z = x * inv_lmax;
   const double zz = (z <= zcont) ? z : zcont;
   const double iw = 1.0 / (1.0 - zz);
@@ -176,6 +184,12 @@ inline WLCForce wlc(double x, double lmax, double kbt, double zcont)
   if (ENERGY) r.u = kbt * zz * zz * (3.0 - 2.0 * zz) * iw - (fz * dx + 0.5 * slope * dx * dx);
   r.beyond = true;
   return r;
+}
+
+template <bool ENERGY>
+inline WLCForce wlc(double x, double lmax, double kbt, double zcont)
+{
+  return wlc<ENERGY>(x, lmax, 1.0 / lmax, kbt, zcont);
 }
 
 // ---------------------------------------------------------------- adhesive contact
