@@ -13,7 +13,11 @@ Set-ups (each ``run --steps`` is timed ``--repeats`` times, interleaved, best ke
 
 - plugin: ``pair_style tunica neohookean`` + ``bond_style tunica/wlc``, anisotropic
   (reference orientations from fix Reference), energy at the last step only (thermo N);
-  also with the energy (and energy + virial) every step, isotropic, and isotropic Taylor;
+  also with the energy every step as ``minimize`` asks for it (the set-ups "..., energy every
+  step" run ``minimize 0 0 N`` with FIRE and a time step of 1e-6 us: one evaluation per
+  iteration, energy at each, virial at the first and last only, cells moving by far less than
+  the skin), with the energy + virial every step (thermo 1 with press), isotropic, and
+  isotropic Taylor;
 - floor: ``pair_style soft`` (cut-off 2R) + ``bond_style harmonic``; and floor':
   ``pair_style harmonic/cut`` + ``bond_style harmonic`` (soft calls sin() per pair, so
   harmonic/cut is the cheaper stock repulsion);
@@ -48,6 +52,9 @@ import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
+from types import SimpleNamespace
+
+import numpy as np
 
 import tunica
 from tunica import formats, inputs_dir, lattice, models, runner, stock
@@ -135,9 +142,29 @@ def make_strip(cells: int) -> lattice.Lattice:
                              radius=R, pad=0.0)
 
 
+def dump_step(dump: Path) -> int:
+    """The timestep of the first frame of a LAMMPS text dump."""
+    with open(dump) as f:
+        if f.readline().strip() != "ITEM: TIMESTEP":
+            raise ValueError(f"{dump}: not a LAMMPS text dump")
+        return int(f.readline())
+
+
 def deck(data: Path, runs: list[tuple[Setup, int]], steps: int, compress: float,
-         amplitude: float, seed: int) -> str:
-    """LAMMPS input: read the strip, perturb it, count contacts, then the timed runs."""
+         amplitude: float, seed: int, dump: Path | None = None) -> str:
+    """LAMMPS input: read the strip, perturb it (or take the positions of `dump`), count
+    contacts, then the timed runs."""
+    if dump is None:
+        place = [
+            # uniform compression about the origin (the strip is centred there), then noise
+            f"variable sx atom x*{compress}",
+            f"variable sy atom y*{compress}",
+            f"variable sz atom z*{compress}",
+            "set group all x v_sx y v_sy z v_sz",
+            f"displace_atoms all random {amplitude} {amplitude} {amplitude} {seed} units box"]
+    else:
+        # a configuration of a stretch run (its -var dump yes files): positions and box
+        place = [f'read_dump "{dump}" {dump_step(dump)} x y z box yes']
     lines = [
         f'include "{inputs_dir() / "system" / "cells.in"}"',
         "boundary f f f",
@@ -146,12 +173,7 @@ def deck(data: Path, runs: list[tuple[Setup, int]], steps: int, compress: float,
         "timer full",
         f"neighbor {SKIN} bin",
         "neigh_modify every 1 delay 0 check yes",
-        # uniform compression about the origin (the strip is centred there), then noise
-        f"variable sx atom x*{compress}",
-        f"variable sy atom y*{compress}",
-        f"variable sz atom z*{compress}",
-        "set group all x v_sx y v_sy z v_sz",
-        f"displace_atoms all random {amplitude} {amplitude} {amplitude} {seed} units box",
+        *place,
         # contacts (overlapping pairs) of this configuration
         *SETUPS["plugin"].commands,
         "compute contacts all pair tunica",
@@ -168,10 +190,18 @@ def deck(data: Path, runs: list[tuple[Setup, int]], steps: int, compress: float,
     ]
     for s, rep in runs:
         lines += s.commands
+        energy_only = s.energy_every_step and not s.virial_every_step
         lines.append("thermo_style custom step pe press" if s.virial_every_step
                      else "thermo_style custom step pe")
-        lines.append(f"thermo {1 if s.energy_every_step else steps}")
-        lines.append(f"run {steps}")
+        lines.append(f"thermo {1 if s.virial_every_step else steps}")
+        if energy_only:
+            # the force evaluation as minimize calls it: the energy at every evaluation, the
+            # virial at the first and last only (a run with the energy every step gets the
+            # virial too). FIRE: one evaluation per iteration, never stops on etol = ftol = 0;
+            # with its time step of 1e-6 us the cells move by far less than the skin
+            lines += ["min_style fire", "timestep 1e-6", f"minimize 0 0 {steps} {10 * steps}"]
+        else:
+            lines.append(f"run {steps}")
         lines.append(f'print "BENCH-END {s.key} {rep} $(pe:%.17g)"')
     return "\n".join(lines) + "\n"
 
@@ -307,6 +337,8 @@ def ratios(res: dict) -> dict:
                 for k in ("pair", "bond", "pair_bond")}
     return {
         "plugin/floor": r("plugin", "floor"),
+        "plugin_E/floor_E (energy every step, as minimize)": r("plugin_E", "floor_E"),
+        "plugin_E/floor (energy every step vs floor without)": r("plugin_E", "floor"),
         "plugin_iso/floor": r("plugin_iso", "floor"),
         "plugin/floor' (harmonic/cut)": r("plugin", "floor_hc"),
         "plugin_iso/floor' (harmonic/cut)": r("plugin_iso", "floor_hc"),
@@ -377,6 +409,13 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--amplitude", type=float, default=3.0,
                    help="random displacement per coordinate, um (3.0)")
     p.add_argument("--seed", type=int, default=4321, help="seed of displace_atoms random")
+    p.add_argument("--data", type=Path, default=None,
+                   help="a data file with its Reference section (a stretch run's sample) instead "
+                        "of the generated strip; with --dump, the positions of a stretch run")
+    p.add_argument("--dump", type=Path, default=None,
+                   help="positions from this dump of a stretch run (-var dump yes) on --data, "
+                        "instead of --compress and --amplitude: the kernel on the stretched, "
+                        "relaxed configuration of the main job")
     p.add_argument("--clock", choices=("cpu", "wall"), default="cpu",
                    help="CPU time of each section (wall x %%CPU of 'timer full': robust against "
                         "other jobs on the cores; default) or elapsed wall time")
@@ -390,14 +429,27 @@ def main(argv: list[str] | None = None) -> int:
     sets = setups()
     runs = [(s, rep) for rep in range(1, a.repeats + 1) for s in sets]  # interleaved
     t0 = time.time()
-    print(f"building an HCP strip of about {a.cells} cells (R = {R} um) ...", flush=True)
-    lat = make_strip(a.cells)
-    print(f"  {lattice.summary(lat)}", flush=True)
+    if a.dump is not None and a.data is None:
+        p.error("--dump needs the --data file of the run that wrote it")
+    if a.data is not None:
+        df = formats.read_data(a.data)
+        layers = len(np.unique(df.layer)) if df.layer is not None else 0
+        lat = SimpleNamespace(n_atoms=len(df.radius), n_bonds=len(df.bonds), n_layers=layers)
+        print(f"  {a.data}: {lat.n_atoms} cells, {lat.n_bonds} bonds"
+              + (f", positions of {a.dump}" if a.dump else ""), flush=True)
+    else:
+        print(f"building an HCP strip of about {a.cells} cells (R = {R} um) ...", flush=True)
+        lat = make_strip(a.cells)
+        print(f"  {lattice.summary(lat)}", flush=True)
     tmp = Path(tempfile.mkdtemp(prefix="bench_styles_"))
     try:
         data, deck_path, log = tmp / "strip.data", tmp / "bench.in", tmp / "bench.log"
-        formats.write_data(lat, data)
-        deck_path.write_text(deck(data, runs, a.steps, a.compress, a.amplitude, a.seed))
+        if a.data is not None:
+            data = a.data.resolve()
+        else:
+            formats.write_data(lat, data)
+        dump = a.dump.resolve() if a.dump is not None else None
+        deck_path.write_text(deck(data, runs, a.steps, a.compress, a.amplitude, a.seed, dump))
         cmd = runner.lmp_command(a.nprocs)
         print(f"running {len(sets)} set-ups x {a.repeats} repeats x {a.steps} evaluations "
               f"({' '.join(Path(c).name for c in cmd)}; log {log}) ...", flush=True)

@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 using namespace LAMMPS_NS;
 using namespace Tunica;
@@ -186,6 +187,60 @@ void PairTunica::update_weights()
   wcache_inum = inum;
 }
 
+void PairTunica::DeferredEnergy::clear()
+{
+  pref.clear();
+  t.clear();
+  halves.clear();
+  for (auto &c : by_class) c.clear();
+}
+
+inline void PairTunica::DeferredEnergy::push(double p, double tt, int h)
+{
+  if (tt >= 0.0) by_class[TunicaLaws::neohookean_g_class(tt)].push_back((int) pref.size());
+  pref.push_back(p);
+  t.push_back(tt);
+  halves.push_back((unsigned char) h);
+}
+
+namespace {
+typedef double v4d __attribute__((vector_size(32)));
+// g of the pairs idx[0..n) whose t all need NT terms
+template <int NT> void series_batch(const std::vector<int> &idx, const double *t, double *g)
+{
+  const int n = (int) idx.size();
+  int k = 0;
+  for (; k + 4 <= n; k += 4) {
+    const v4d tv = {t[idx[k]], t[idx[k + 1]], t[idx[k + 2]], t[idx[k + 3]]};
+    const v4d gv = TunicaLaws::neohookean_g_series<NT>(tv);
+    for (int l = 0; l < 4; l++) g[idx[k + l]] = gv[l];
+  }
+  for (; k < n; k++) g[idx[k]] = TunicaLaws::neohookean_g_series<NT>(t[idx[k]]);
+}
+}    // namespace
+
+double PairTunica::DeferredEnergy::add_to(double esum)
+{
+  const int n = (int) pref.size();
+  g.resize(n);
+  using TunicaLaws::NEOHOOKEAN_NTERMS;
+  series_batch<NEOHOOKEAN_NTERMS[0]>(by_class[0], t.data(), g.data());
+  series_batch<NEOHOOKEAN_NTERMS[1]>(by_class[1], t.data(), g.data());
+  series_batch<NEOHOOKEAN_NTERMS[2]>(by_class[2], t.data(), g.data());
+  for (const int k : by_class[3]) g[k] = TunicaLaws::neohookean_g_closed(t[k]);
+  // as neohookean<true>() puts the parts together, and as the loop of eval() would add them
+  for (int k = 0; k < n; k++) {
+    const double u = (t[k] >= 0.0) ? pref[k] * g[k] : pref[k];
+    if (halves[k] == 0) {
+      esum += u;
+    } else {
+      esum += 0.5 * u;
+      if (halves[k] == 2) esum += 0.5 * u;
+    }
+  }
+  return esum;
+}
+
 void PairTunica::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
@@ -247,8 +302,10 @@ template <class MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
   int ncontact_ghost = 0, nbeyond_ghost = 0;    // pairs with a ghost j under newton off
   constexpr bool ENERGY = EVMODE >= 2;
   // EVMODE 3: the energy, added in the order and with the halves ev_tally would add it (so the
-  // sum is the same to the last bit)
+  // sum is the same to the last bit); for the exact neo-Hookean model after the loop (deferred)
   double esum = eng_vdwl;
+  constexpr bool DEFER = EVMODE == 3 && !WLC && std::is_same<MODEL, NeoHookean>::value;
+  if (DEFER) deferred.clear();
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -288,9 +345,21 @@ template <class MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
         state->mark(i, tag[j]);
         if (j < nlocal) state->mark(j, tag[i]);
       }
-      double evdwl;
-      const double fmag = pair_force<MODEL, WLC, ENERGY>(
-          g, q, evdwl, once ? ncontact_local : ncontact_ghost, once ? nbeyond_local : nbeyond_ghost);
+      double evdwl = 0.0, fmag = 0.0;
+      if constexpr (DEFER) {
+        // pair_force() of this model, with the energy left for DeferredEnergy::add_to()
+        if (MODEL::in_contact(g, q, false)) {
+          const TunicaLaws::NeohookeanSplit fe =
+              TunicaLaws::neohookean_split<true>(g.d, g.rt, q.p[0], laws.tguard);
+          fmag = fe.f;
+          ++(once ? ncontact_local : ncontact_ghost);
+          if (fe.beyond) ++(once ? nbeyond_local : nbeyond_ghost);
+          deferred.push(fe.pref, fe.t, newton_pair ? 0 : (j < nlocal) ? 2 : 1);
+        }
+      } else {
+        fmag = pair_force<MODEL, WLC, ENERGY>(g, q, evdwl, once ? ncontact_local : ncontact_ghost,
+                                              once ? nbeyond_local : nbeyond_ghost);
+      }
       // coincident centres have no direction: no force rather than inf * 0
       const double fpair = (r > 0.0) ? fmag / r : 0.0;
 
@@ -302,7 +371,9 @@ template <class MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
         f[j][1] -= dely * fpair;
         f[j][2] -= delz * fpair;
       }
-      if constexpr (EVMODE == 3) {
+      if constexpr (DEFER) {
+        // added after the loop
+      } else if constexpr (EVMODE == 3) {
         if (newton_pair) {
           esum += evdwl;
         } else {
@@ -317,6 +388,7 @@ template <class MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
     f[i][1] += fytmp;
     f[i][2] += fztmp;
   }
+  if (DEFER) esum = deferred.add_to(esum);
   if (EVMODE == 3) eng_vdwl = esum;
   if (HISTORY) state->end_update(nbroken_now);
   pvector[0] = ncontact_local + 0.5 * ncontact_ghost;
@@ -713,5 +785,6 @@ double PairTunica::memory_usage()
 {
   const double n = atom->ntypes + 1;
   return Pair::memory_usage() + n * n * (sizeof(Coeff) + sizeof(int) + sizeof(double)) +
-      (double) wcache_max * sizeof(double) + (double) woffset_max * sizeof(int);
+      (double) wcache_max * sizeof(double) + (double) woffset_max * sizeof(int) +
+      (double) deferred.pref.capacity() * (3 * sizeof(double) + 1 + sizeof(int));
 }

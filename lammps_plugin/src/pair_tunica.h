@@ -10,6 +10,7 @@
 #include "tunica_models.h"
 
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -56,6 +57,21 @@ class PairTunica : public Pair {
   bigint wcache_calls;
   int wcache_inum;
   void update_weights();
+
+  // the contact energies of one evaluation of the exact neo-Hookean model in EVMODE 3 (global
+  // energy only, what minimize asks for): the force loop stores u = pref g(t) unevaluated,
+  // g is then summed four pairs at a time (TunicaLaws::neohookean_g_series on a vector), and the
+  // energies are added in the pair order with the halves of ev_tally: the same bits as
+  // evaluating each pair's energy in the loop, at a quarter of the cost of g
+  struct DeferredEnergy {
+    std::vector<double> pref, t, g;
+    std::vector<unsigned char> halves;    // 0: all of u; 1: u/2 (j a ghost); 2: u/2 twice
+    std::vector<int> by_class[4];         // pair indices by TunicaLaws::neohookean_g_class
+    void clear();
+    void push(double pref, double t, int halves);
+    double add_to(double esum);
+  };
+  DeferredEnergy deferred;
 
   const Tunica::ModelInfo &info() const { return Tunica::registry()[model]; }
   int nparam() const;    // coefficients per direction: model + attraction

@@ -63,36 +63,57 @@ struct NeohookeanSeries {
     for (int n = 1; n < N; ++n) c[n] = double(n + 2) / double(n + 5);
   }
 };
-inline double neohookean_g(double t)
+// The series' terms for t in [0, 0.1), [0.1, 0.2), [0.2, 0.3): 20, 24, 32; class 3 is the
+// closed form (t >= 0.3).
+inline int neohookean_g_class(double t)
+{
+  return (t < 0.1) ? 0 : (t < 0.2) ? 1 : (t < 0.3) ? 2 : 3;
+}
+constexpr int NEOHOOKEAN_NTERMS[3] = {20, 24, NeohookeanSeries::N};
+// The power series with NT terms, for a double or a GCC vector of doubles (the pair style
+// sums a batch of pairs at once with the same operations in the same order, so to the same
+// bits): four interleaved Horner chains in t^4, whose independent multiply-adds pipeline better.
+template <int NT, class T> inline T neohookean_g_series(T t)
 {
   static constexpr NeohookeanSeries series;
-  if (t < 0.3) {
-    // four interleaved Horner chains in t^4: independent multiply-adds pipeline better
-    const int nterms = (t < 0.1) ? 20 : (t < 0.2) ? 24 : NeohookeanSeries::N;
-    const double t2 = t * t, t4 = t2 * t2;
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-    for (int n = nterms - 4; n >= 0; n -= 4) {
-      s0 = s0 * t4 + series.c[n];
-      s1 = s1 * t4 + series.c[n + 1];
-      s2 = s2 * t4 + series.c[n + 2];
-      s3 = s3 * t4 + series.c[n + 3];
-    }
-    return t4 * t * ((s0 + t * s1) + t2 * (s2 + t * s3));
+  static_assert(NT % 4 == 0 && NT <= NeohookeanSeries::N, "terms in groups of four");
+  const T t2 = t * t, t4 = t2 * t2;
+  T s0 = t2 * 0.0, s1 = s0, s2 = s0, s3 = s0;
+  for (int n = NT - 4; n >= 0; n -= 4) {
+    s0 = s0 * t4 + series.c[n];
+    s1 = s1 * t4 + series.c[n + 1];
+    s2 = s2 * t4 + series.c[n + 2];
+    s3 = s3 * t4 + series.c[n + 3];
   }
+  return t4 * t * ((s0 + t * s1) + t2 * (s2 + t * s3));
+}
+inline double neohookean_g_closed(double t)
+{
   const double t2 = t * t;
   return t / (1.0 - t) + 2.0 * t + 0.5 * t2 - 0.25 * t2 * t2 + 0.2 * t2 * t2 * t +
       3.0 * std::log1p(-t);
 }
-
-// Neo-Hookean Hertz, exact (paper 2.1). With b = 3 pi Rt / 4 and t = a / b the force is
-// F = (8 C a^3 / (3 Rt)) [1 + 1/(1-t) + 1/(1-t)^2], which has a pole at t = 1; the energy is
-// U = (16 C b^5 / (3 Rt^2)) g(t). Beyond
-// t = tguard (reachable only for strongly unequal radii) the force continues linearly in d
-// with the slope it has at tguard (C1), and the energy follows.
-template <bool ENERGY>
-inline ForceEnergy neohookean(double d, double rt, double c, double tguard)
+inline double neohookean_g(double t)
 {
-  ForceEnergy r;
+  switch (neohookean_g_class(t)) {
+    case 0: return neohookean_g_series<NEOHOOKEAN_NTERMS[0]>(t);
+    case 1: return neohookean_g_series<NEOHOOKEAN_NTERMS[1]>(t);
+    case 2: return neohookean_g_series<NEOHOOKEAN_NTERMS[2]>(t);
+    default: return neohookean_g_closed(t);
+  }
+}
+
+// The force of the exact neo-Hookean Hertz contact and its energy split as u = pref g(t)
+// (t >= 0), or u = pref (t < 0: no contact, or the guard's continuation), so that a caller can
+// evaluate g for many pairs at once; neohookean() below puts them together.
+struct NeohookeanSplit {
+  double f = 0.0, pref = 0.0, t = -1.0;
+  bool beyond = false;
+};
+template <bool ENERGY>
+inline NeohookeanSplit neohookean_split(double d, double rt, double c, double tguard)
+{
+  NeohookeanSplit r;
   if (d <= 0.0) return r;
   // keep the rounding of force and energy (the minimiser's path, and so the baseline curves,
   // depend on the last bits)
@@ -104,7 +125,10 @@ inline ForceEnergy neohookean(double d, double rt, double c, double tguard)
     const double h = 1.0 + 1.0 / w + 1.0 / (w * w);
     const double a = t * b;
     r.f = k * a * a * a * h;
-    if (ENERGY) r.u = 16.0 * c * b * b * b * b * b / (3.0 * rt * rt) * neohookean_g(t);
+    if (ENERGY) {
+      r.pref = 16.0 * c * b * b * b * b * b / (3.0 * rt * rt);
+      r.t = t;
+    }
     return r;
   }
   const double tt = tguard;
@@ -120,9 +144,25 @@ inline ForceEnergy neohookean(double d, double rt, double c, double tguard)
   r.f = fa + slope * dd;
   if (ENERGY) {
     const double ua = 16.0 * c * b * b * b * b * b / (3.0 * rt * rt) * neohookean_g(tt);
-    r.u = ua + fa * dd + 0.5 * slope * dd * dd;
+    r.pref = ua + fa * dd + 0.5 * slope * dd * dd;
   }
   r.beyond = true;
+  return r;
+}
+
+// Neo-Hookean Hertz, exact (paper 2.1). With b = 3 pi Rt / 4 and t = a / b the force is
+// F = (8 C a^3 / (3 Rt)) [1 + 1/(1-t) + 1/(1-t)^2], which has a pole at t = 1; the energy is
+// U = (16 C b^5 / (3 Rt^2)) g(t). Beyond t = tguard (reachable only for strongly unequal radii)
+// the force continues linearly in d with the slope it has at tguard (C1), and the energy
+// follows.
+template <bool ENERGY>
+inline ForceEnergy neohookean(double d, double rt, double c, double tguard)
+{
+  const NeohookeanSplit s = neohookean_split<ENERGY>(d, rt, c, tguard);
+  ForceEnergy r;
+  r.f = s.f;
+  r.beyond = s.beyond;
+  if (ENERGY) r.u = (s.t >= 0.0) ? s.pref * neohookean_g(s.t) : s.pref;
   return r;
 }
 
