@@ -38,7 +38,8 @@ set_target_properties(tunicaplugin PROPERTIES PREFIX "" SUFFIX ".so"
 target_include_directories(tunicaplugin PRIVATE
   "${LAMMPS_PYDIR}/include/lammps" "${MPICH_PREFIX}/include")
 target_compile_definitions(tunicaplugin PRIVATE LAMMPS_SMALLBIG)
-target_compile_options(tunicaplugin PRIVATE -O3 -Wall -Wextra -Wno-unused-parameter)
+# -Wno-psabi: the GCC vectors of pair_tunica.cpp (DeferredEnergy) are passed only inside the plugin
+target_compile_options(tunicaplugin PRIVATE -O3 -Wall -Wextra -Wno-unused-parameter -Wno-psabi)
 # link the wheel's liblammps and libmpi, found next to the installed package at run time:
 # <prefix>/lib/pythonX.Y/site-packages/{tunica,lammps} and <prefix>/lib/libmpi.so.12
 target_link_libraries(tunicaplugin PRIVATE "${LAMMPS_PYDIR}/liblammps.so.0" "${MPICH_LIBDIR}/libmpi.so")

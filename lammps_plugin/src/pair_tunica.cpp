@@ -33,8 +33,11 @@ PairTunica::PairTunica(LAMMPS *lmp) : Pair(lmp)
   check_reference = 0;
   contacts = nullptr;
   wcache = nullptr;
+  ncache = nullptr;
   woffset = nullptr;
   wcache_max = 0;
+  ncache_max = 0;
+  nh_cache = 0;
   woffset_max = 0;
   wcache_calls = -1;
   wcache_inum = -1;
@@ -52,6 +55,7 @@ PairTunica::~PairTunica()
 {
   delete[] pvector;
   memory->destroy(wcache);
+  memory->sfree(ncache);
   memory->destroy(woffset);
   if (allocated) {
     memory->destroy(setflag);
@@ -141,10 +145,12 @@ void PairTunica::check_references()
   }
 }
 
-// The orientation weights of the neighbour list's entries, recomputed only when the list was
-// rebuilt. Between two builds the entries, the indices of their ghost atoms and those atoms'
-// reference positions (communicated with the ghosts at the build) do not change.
-void PairTunica::update_weights()
+// The per-pair constants of the neighbour list's entries (wcache, ncache), recomputed only
+// when the list was rebuilt. Between two builds the entries, the indices of their ghost atoms
+// and those atoms' radii and reference positions (communicated with the ghosts at the build)
+// do not change. The constants are computed with the expressions eval() would use, so that
+// forces and energies keep their bits.
+void PairTunica::update_cache()
 {
   const int inum = list->inum;
   if (neighbor->ncalls == wcache_calls && inum == wcache_inum) return;
@@ -160,27 +166,44 @@ void PairTunica::update_weights()
   for (int ii = 0; ii < inum; ii++) {
     if (total > MAXSMALLINT)
       error->one(FLERR, "pair tunica: too many neighbour-list entries on one rank for the "
-                        "weight cache ({})", total);
+                        "per-pair cache ({})", total);
     woffset[ii] = (int) total;
     total += numneigh[ilist[ii]];
   }
   woffset[inum] = (int) total;
-  if (total > wcache_max) {
+  if (any_aniso && total > wcache_max) {
     wcache_max = total + total / 8;
     memory->destroy(wcache);
     memory->create(wcache, wcache_max, "pair:wcache");
   }
-  double **xref = atom->darray[xref_index];
+  if (nh_cache && total > ncache_max) {
+    ncache_max = total + total / 8;
+    memory->sfree(ncache);
+    ncache = (TunicaLaws::NeohookeanConst *) memory->smalloc(
+        sizeof(TunicaLaws::NeohookeanConst) * ncache_max, "pair:ncache");
+  }
+  double **xref = any_aniso ? atom->darray[xref_index] : nullptr;
   const int *const type = atom->type;
+  const double *const radius = atom->radius;
+  const int np = nparam();
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int *const jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    double *const w = wcache + woffset[ii];
+    double *const w = any_aniso ? wcache + woffset[ii] : nullptr;
+    TunicaLaws::NeohookeanConst *const n = nh_cache ? ncache + woffset[ii] : nullptr;
     const Coeff *const ci = coeffs[type[i]];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      w[jj] = ci[type[j]].aniso ? frame.weight(xref[i], xref[j]) : 0.0;
+      const Coeff &c = ci[type[j]];
+      const double wcirc = (any_aniso && c.aniso) ? frame.weight(xref[i], xref[j]) : 0.0;
+      if (any_aniso) w[jj] = wcirc;
+      if (nh_cache) {
+        Params q;
+        interpolate(c, np, wcirc, q);
+        const PairGeometry g(0.0, radius[i], radius[j]);
+        n[jj] = TunicaLaws::neohookean_const(g.rt, q.p[0]);
+      }
     }
   }
   wcache_calls = neighbor->ncalls;
@@ -205,8 +228,11 @@ inline void PairTunica::DeferredEnergy::push(double p, double tt, int h)
 
 namespace {
 typedef double v4d __attribute__((vector_size(32)));
-// g of the pairs idx[0..n) whose t all need NT terms
-template <int NT> void series_batch(const std::vector<int> &idx, const double *t, double *g)
+// g of the pairs idx[0..n) whose t all need NT terms; compiled twice, for the baseline x86-64
+// instruction set and for AVX (chosen at run time): IEEE multiplications and additions in the
+// same order either way (no fused multiply-add), so the same bits
+template <int NT> inline void series_batch_body(const std::vector<int> &idx, const double *t,
+                                                double *g)
 {
   const int n = (int) idx.size();
   int k = 0;
@@ -216,6 +242,26 @@ template <int NT> void series_batch(const std::vector<int> &idx, const double *t
     for (int l = 0; l < 4; l++) g[idx[k + l]] = gv[l];
   }
   for (; k < n; k++) g[idx[k]] = TunicaLaws::neohookean_g_series<NT>(t[idx[k]]);
+}
+template <int NT> void series_batch_base(const std::vector<int> &idx, const double *t, double *g)
+{
+  series_batch_body<NT>(idx, t, g);
+}
+#if defined(__GNUC__) && defined(__x86_64__)
+template <int NT>
+__attribute__((target("avx"))) void series_batch_avx(const std::vector<int> &idx,
+                                                       const double *t, double *g)
+{
+  series_batch_body<NT>(idx, t, g);
+}
+const bool HAVE_AVX = __builtin_cpu_supports("avx");
+#endif
+template <int NT> void series_batch(const std::vector<int> &idx, const double *t, double *g)
+{
+#if defined(__GNUC__) && defined(__x86_64__)
+  if (HAVE_AVX) return series_batch_avx<NT>(idx, t, g);
+#endif
+  series_batch_base<NT>(idx, t, g);
 }
 }    // namespace
 
@@ -245,7 +291,7 @@ void PairTunica::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   if (check_reference) check_references();
-  if (any_aniso) update_weights();
+  if (any_aniso || nh_cache) update_cache();
   with_model(model, [this](auto m) { dispatch_eval<decltype(m)>(); });
   if (vflag_fdotr) virial_fdotr_compute();
 }
@@ -304,7 +350,9 @@ template <class MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
   // EVMODE 3: the energy, added in the order and with the halves ev_tally would add it (so the
   // sum is the same to the last bit); for the exact neo-Hookean model after the loop (deferred)
   double esum = eng_vdwl;
-  constexpr bool DEFER = EVMODE == 3 && !WLC && std::is_same<MODEL, NeoHookean>::value;
+  // the exact neo-Hookean model without wlc takes its per-pair constants from ncache
+  constexpr bool NHC = !WLC && std::is_same<MODEL, NeoHookean>::value;
+  constexpr bool DEFER = NHC && EVMODE == 3;
   if (DEFER) deferred.clear();
 
   for (int ii = 0; ii < inum; ii++) {
@@ -315,7 +363,8 @@ template <class MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
     const int *const jlist = firstneigh[i];
     const int jnum = numneigh[i];
     double fxtmp = 0.0, fytmp = 0.0, fztmp = 0.0;
-    const double *const wi = ANISO ? wcache + woffset[ii] : nullptr;
+    const double *const wi = (ANISO && !NHC) ? wcache + woffset[ii] : nullptr;
+    const TunicaLaws::NeohookeanConst *const ni = NHC ? ncache + woffset[ii] : nullptr;
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
@@ -332,31 +381,36 @@ template <class MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
         if (rsq >= range * range) continue;
       }
       const double r = std::sqrt(rsq);
-      const double wcirc = ANISO ? wi[jj] : 0.0;
-      const PairGeometry g(r, radi, radj);
-      Params q;
-      interpolate(c, np, wcirc, q);
       const bool once = newton_pair || j < nlocal;
-      if constexpr (HISTORY) {
-        const bool was = first ? MODEL::starts_in_contact(g) : state->in_contact(i, tag[j]);
-        const bool contact = MODEL::in_contact(g, q, was);
-        if (was && !contact) nbroken_now += once ? 1.0 : 0.5;
-        if (!contact) continue;
-        state->mark(i, tag[j]);
-        if (j < nlocal) state->mark(j, tag[i]);
-      }
       double evdwl = 0.0, fmag = 0.0;
-      if constexpr (DEFER) {
-        // pair_force() of this model, with the energy left for DeferredEnergy::add_to()
-        if (MODEL::in_contact(g, q, false)) {
+      if constexpr (NHC) {
+        // pair_force() of this model, with the constants of the pair from the cache; in
+        // EVMODE 3 the energy is left for DeferredEnergy::add_to()
+        const double d = (radi + radj) - r;    // as PairGeometry
+        if (d > 0.0) {                         // NeoHookean::in_contact
           const TunicaLaws::NeohookeanSplit fe =
-              TunicaLaws::neohookean_split<true>(g.d, g.rt, q.p[0], laws.tguard);
+              TunicaLaws::neohookean_split<ENERGY>(d, ni[jj], laws.tguard);
           fmag = fe.f;
           ++(once ? ncontact_local : ncontact_ghost);
           if (fe.beyond) ++(once ? nbeyond_local : nbeyond_ghost);
-          deferred.push(fe.pref, fe.t, newton_pair ? 0 : (j < nlocal) ? 2 : 1);
+          if constexpr (DEFER)
+            deferred.push(fe.pref, fe.t, newton_pair ? 0 : (j < nlocal) ? 2 : 1);
+          else if constexpr (ENERGY)    // as TunicaLaws::neohookean()
+            evdwl = (fe.t >= 0.0) ? fe.pref * TunicaLaws::neohookean_g(fe.t) : fe.pref;
         }
       } else {
+        const double wcirc = ANISO ? wi[jj] : 0.0;
+        const PairGeometry g(r, radi, radj);
+        Params q;
+        interpolate(c, np, wcirc, q);
+        if constexpr (HISTORY) {
+          const bool was = first ? MODEL::starts_in_contact(g) : state->in_contact(i, tag[j]);
+          const bool contact = MODEL::in_contact(g, q, was);
+          if (was && !contact) nbroken_now += once ? 1.0 : 0.5;
+          if (!contact) continue;
+          state->mark(i, tag[j]);
+          if (j < nlocal) state->mark(j, tag[i]);
+        }
         fmag = pair_force<MODEL, WLC, ENERGY>(g, q, evdwl, once ? ncontact_local : ncontact_ghost,
                                               once ? nbeyond_local : nbeyond_ghost);
       }
@@ -574,6 +628,7 @@ void PairTunica::init_style()
   }
   check_reference = any_aniso;
   wcache_calls = -1;    // new run: weights from the list of its setup (the reference may be new)
+  nh_cache = (model == find_model("neohookean") && !wlc_dynamic) ? 1 : 0;
 
   if (info().history) {
     if (!atom->tag_enable)
@@ -786,5 +841,6 @@ double PairTunica::memory_usage()
   const double n = atom->ntypes + 1;
   return Pair::memory_usage() + n * n * (sizeof(Coeff) + sizeof(int) + sizeof(double)) +
       (double) wcache_max * sizeof(double) + (double) woffset_max * sizeof(int) +
-      (double) deferred.pref.capacity() * (3 * sizeof(double) + 1 + sizeof(int));
+      (double) ncache_max * sizeof(TunicaLaws::NeohookeanConst) +
+      (double) deferred.pref.capacity() * (3 * sizeof(double) + 2 * sizeof(int));
 }

@@ -46,17 +46,21 @@ class PairTunica : public Pair {
   class FixTunicaContacts *contacts;    // contact state of a history model, else nullptr
   std::string contact_id;    // its fix ID: TUNICA_CONTACTS_<instance>, or the one in a restart
 
-  // reference orientation weights |cos alpha| of the neighbour-list entries, constant per pair:
-  // computed when the neighbour list has been rebuilt (neighbor->ncalls changed), or after
-  // settings/coeff/init_style (wcache_calls = -1); entry jj of local atom ilist[ii] is
-  // wcache[woffset[ii] + jj]
+  // what is constant per pair of the neighbour list between two builds: the reference
+  // orientation weights |cos alpha| (anisotropic coefficients), and for the exact neo-Hookean
+  // model without wlc (nh_cache) the constants of its law (interpolated C, Rt, b, the force's
+  // and the energy's prefactors); computed when the neighbour list has been rebuilt
+  // (neighbor->ncalls changed), or after settings/coeff/init_style (wcache_calls = -1); entry
+  // jj of local atom ilist[ii] is wcache[woffset[ii] + jj], ncache[woffset[ii] + jj]
   double *wcache;
+  TunicaLaws::NeohookeanConst *ncache;
   int *woffset;
-  bigint wcache_max;
+  bigint wcache_max, ncache_max;
   int woffset_max;
   bigint wcache_calls;
   int wcache_inum;
-  void update_weights();
+  int nh_cache;
+  void update_cache();
 
   // the contact energies of one evaluation of the exact neo-Hookean model in EVMODE 3 (global
   // energy only, what minimize asks for): the force loop stores u = pref g(t) unevaluated,
@@ -65,7 +69,7 @@ class PairTunica : public Pair {
   // evaluating each pair's energy in the loop, at a quarter of the cost of g
   struct DeferredEnergy {
     std::vector<double> pref, t, g;
-    std::vector<unsigned char> halves;    // 0: all of u; 1: u/2 (j a ghost); 2: u/2 twice
+    std::vector<int> halves;              // 0: all of u; 1: u/2 (j a ghost); 2: u/2 twice
     std::vector<int> by_class[4];         // pair indices by TunicaLaws::neohookean_g_class
     void clear();
     void push(double pref, double t, int halves);

@@ -64,10 +64,10 @@ struct NeohookeanSeries {
   }
 };
 // The series' terms for t in [0, 0.1), [0.1, 0.2), [0.2, 0.3): 20, 24, 32; class 3 is the
-// closed form (t >= 0.3).
+// closed form (t >= 0.3, and NaN). Without branches: t is not predictable from pair to pair.
 inline int neohookean_g_class(double t)
 {
-  return (t < 0.1) ? 0 : (t < 0.2) ? 1 : (t < 0.3) ? 2 : 3;
+  return (t != t) ? 3 : int(t >= 0.1) + int(t >= 0.2) + int(t >= 0.3);
 }
 constexpr int NEOHOOKEAN_NTERMS[3] = {20, 24, NeohookeanSeries::N};
 // The power series with NT terms, for a double or a GCC vector of doubles (the pair style
@@ -110,15 +110,29 @@ struct NeohookeanSplit {
   double f = 0.0, pref = 0.0, t = -1.0;
   bool beyond = false;
 };
+// What the neo-Hookean law needs of a pair besides its indentation: Rt, b = 3 pi Rt / 4,
+// k = 8 C / (3 Rt) and the energy's prefactor 16 C b^5 / (3 Rt^2), constant per pair (the pair
+// style keeps them between neighbour builds).
+struct NeohookeanConst {
+  double rt, b, k, pref;
+};
+inline NeohookeanConst neohookean_const(double rt, double c)
+{
+  NeohookeanConst n;
+  n.rt = rt;
+  n.b = 0.75 * PI * rt;
+  n.k = 8.0 * c / (3.0 * rt);
+  n.pref = 16.0 * c * n.b * n.b * n.b * n.b * n.b / (3.0 * rt * rt);
+  return n;
+}
 template <bool ENERGY>
-inline NeohookeanSplit neohookean_split(double d, double rt, double c, double tguard)
+inline NeohookeanSplit neohookean_split(double d, const NeohookeanConst &n, double tguard)
 {
   NeohookeanSplit r;
   if (d <= 0.0) return r;
   // keep the rounding of force and energy (the minimiser's path, and so the baseline curves,
   // depend on the last bits)
-  const double b = 0.75 * PI * rt;
-  const double k = 8.0 * c / (3.0 * rt);
+  const double rt = n.rt, b = n.b, k = n.k;
   const double t = std::sqrt(rt * d) / b;
   if (t <= tguard) {
     const double w = 1.0 - t;
@@ -126,7 +140,7 @@ inline NeohookeanSplit neohookean_split(double d, double rt, double c, double tg
     const double a = t * b;
     r.f = k * a * a * a * h;
     if (ENERGY) {
-      r.pref = 16.0 * c * b * b * b * b * b / (3.0 * rt * rt);
+      r.pref = n.pref;
       r.t = t;
     }
     return r;
@@ -143,7 +157,7 @@ inline NeohookeanSplit neohookean_split(double d, double rt, double c, double tg
   const double dd = d - ag * ag / rt;
   r.f = fa + slope * dd;
   if (ENERGY) {
-    const double ua = 16.0 * c * b * b * b * b * b / (3.0 * rt * rt) * neohookean_g(tt);
+    const double ua = n.pref * neohookean_g(tt);
     r.pref = ua + fa * dd + 0.5 * slope * dd * dd;
   }
   r.beyond = true;
@@ -158,7 +172,8 @@ inline NeohookeanSplit neohookean_split(double d, double rt, double c, double tg
 template <bool ENERGY>
 inline ForceEnergy neohookean(double d, double rt, double c, double tguard)
 {
-  const NeohookeanSplit s = neohookean_split<ENERGY>(d, rt, c, tguard);
+  if (d <= 0.0) return ForceEnergy();
+  const NeohookeanSplit s = neohookean_split<ENERGY>(d, neohookean_const(rt, c), tguard);
   ForceEnergy r;
   r.f = s.f;
   r.beyond = s.beyond;
