@@ -407,3 +407,55 @@ def test_create_in_lammps_appends(lmp, small_strip):
     lat.create_in_lammps(lmp, small_strip)
     assert lmp.get_natoms() == 2 * small_strip.n_atoms
     assert lmp.extract_global("nbonds") == 2 * small_strip.n_bonds
+
+
+# --------------------------------------------------------------------------------------------
+# outer-layer bond type (residual stress scenes, paper section 4.3)
+# --------------------------------------------------------------------------------------------
+def _outermost(values):
+    """True where `values` (z of a strip, radius of a ring) is that of the outermost layer."""
+    return values > values.max() - 0.5 * DZ
+
+
+@pytest.mark.parametrize("geometry", ["strip", "periodic", "ring", "segment", "tube"])
+def test_outer_bond_type(geometry):
+    build = {"strip": lambda **k: lat.hcp_strip(600.0, 500.0, 320.0, **k),
+             "periodic": lambda **k: lat.hcp_strip(600.0, 500.0, 320.0, periodic="x", **k),
+             "ring": lambda **k: lat.ring(length=200.0, **k),
+             "segment": lambda **k: lat.ring(length=200.0, angle=60.0, **k),
+             "tube": lambda **k: lat.tube(length=200.0, **k)}[geometry]
+    plain, typed = build(), build(outer_bond_type=3)
+    # the same cells and bonds; only the types differ
+    np.testing.assert_array_equal(plain.positions, typed.positions)
+    np.testing.assert_array_equal(plain.bonds, typed.bonds)
+    assert set(plain.bond_type) == {1}
+    p = typed.positions
+    # outermost: by position (largest z for a strip, largest radius for a bent lattice), not by
+    # the layer index the generator assigned
+    where = p[:, 2] if typed.geometry == "strip" else np.hypot(p[:, 1], p[:, 2])
+    out = _outermost(where)
+    expected = np.where(out[typed.bonds[:, 0]] & out[typed.bonds[:, 1]], 3, 1)
+    np.testing.assert_array_equal(typed.bond_type, expected)
+    # every outer cell has bonds of type 3, and they are in-layer bonds (6 per cell in the bulk)
+    n3 = np.bincount(typed.bonds[typed.bond_type == 3].ravel(), minlength=typed.n_atoms)
+    assert np.all(n3[out] >= 2) and np.all(n3[~out] == 0) and n3.max() == 6
+
+
+def test_outer_bond_type_in_data_file_and_cli(tmp_path, capsys):
+    path = tmp_path / "r.data"
+    assert cli_main(["ring", "--angle", "60", "--length", "200", "--outer-bond-type", "2",
+                     "-o", str(path)]) == 0
+    head, _, sec = parse_data(path)
+    assert head["bond types"] == 2
+    ring = lat.ring(length=200.0, angle=60.0, outer_bond_type=2)
+    np.testing.assert_array_equal(sec["Bonds"][:, 1], ring.bond_type)
+    back = formats.read_data(path)
+    np.testing.assert_array_equal(back.bond_types, ring.bond_type)
+
+
+@pytest.mark.parametrize("value", [0, 1, -2, 2.5, True, "2"])
+def test_outer_bond_type_bad(value):
+    with pytest.raises(ValueError, match="outer_bond_type = .* must be an integer >= 2"):
+        lat.hcp_strip(600.0, 500.0, 320.0, outer_bond_type=value)
+    with pytest.raises(ValueError, match="outer_bond_type"):
+        lat.ring(length=200.0, outer_bond_type=value)

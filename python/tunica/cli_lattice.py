@@ -5,6 +5,7 @@ Examples::
     tunica-lattice strip -o strip.data.gz
     tunica-lattice ring --angle 360 --length 320 -o ring.data
     tunica-lattice tube --length 3000 -o tube.data.gz
+    tunica-lattice ring --angle 360 --length 200 --outer-bond-type 2 -o ring_outer.data
 
 Lengths in um. See :mod:`tunica.lattice` for the geometry conventions.
 """
@@ -31,6 +32,9 @@ def _parser() -> argparse.ArgumentParser:
     common.add_argument("--max-cells", type=int, dest="max_cells",
                         help=f"refuse a larger sample ({lat.MAX_CELLS}; about "
                              f"{lat.BYTES_PER_CELL} bytes of memory per cell while building)")
+    common.add_argument("--outer-bond-type", type=int, dest="outer_bond_type", metavar="N",
+                        help="bond type N >= 2 for the bonds within the outermost layer (largest "
+                             "z or radius: the adventitial side); default all bonds type 1")
     bent = argparse.ArgumentParser(add_help=False)
     bent.add_argument("--inner-radius", type=float, help="lumen radius [um] (1400)")
     bent.add_argument("--tol", type=float, help="relative bond tolerance (0.03; with "

@@ -409,12 +409,55 @@ def bulk_mask(lattice: Lattice, margin: float | None = None) -> np.ndarray:
     return inner
 
 
+def outer_layer_bonds(lattice: Lattice) -> np.ndarray:
+    """True for the bonds within the outermost radial layer (both cells in layer
+    ``n_layers - 1``: the largest z of a strip, the largest radius of a ring or tube; the
+    adventitial side, doc/conventions.md)."""
+    outer = lattice.layer == lattice.n_layers - 1
+    return outer[lattice.bonds[:, 0]] & outer[lattice.bonds[:, 1]]
+
+
+def _check_outer_bond_type(bond_type: Any) -> int | None:
+    """None, or an integer >= 2; anything else is a ValueError naming the value."""
+    if bond_type is None:
+        return None
+    if isinstance(bond_type, bool) or not isinstance(bond_type, (int, np.integer)) \
+            or bond_type < 2:
+        raise ValueError(f"outer_bond_type = {bond_type!r} must be an integer >= 2 (type 1 is "
+                         f"the bonds of the other layers)")
+    return int(bond_type)
+
+
+def set_outer_bond_type(lattice: Lattice, bond_type: int | None) -> Lattice:
+    """Give the bonds within the outermost layer their own bond type, in place.
+
+    Parameters
+    ----------
+    lattice : Lattice
+    bond_type : int or None
+        The type of the outer-layer bonds (>= 2; the other bonds keep theirs, type 1 by
+        default); None leaves the lattice as it is.
+
+    Returns
+    -------
+    Lattice
+        The same object.
+    """
+    if _check_outer_bond_type(bond_type) is None:
+        return lattice
+    lattice.bond_type = lattice.bond_type.copy()
+    lattice.bond_type[outer_layer_bonds(lattice)] = int(bond_type)
+    lattice.params["outer_bond_type"] = int(bond_type)
+    return lattice
+
+
 # --------------------------------------------------------------------------------------------
 # geometries
 # --------------------------------------------------------------------------------------------
 def hcp_strip(length: float = 7210.0, width: float = 2810.0, thickness: float = 320.0,
               radius: float = 36.0, pad: float = DEFAULT_PAD,
-              max_cells: int | None = None, periodic: str | None = None) -> Lattice:
+              max_cells: int | None = None, periodic: str | None = None,
+              outer_bond_type: int | None = None) -> Lattice:
     """Flat HCP strip: x axial (length), y circumferential (width), z radial (thickness).
 
     Every cell lies fully inside length x width x thickness: the layer count n is the largest
@@ -444,6 +487,10 @@ def hcp_strip(length: float = 7210.0, width: float = 2810.0, thickness: float = 
         number x sqrt(3) R; along y every row holds round(width / 2R) cells (at least 2) and
         the box is that number x 2R. Bonds cross the periodic boundary; the box is exact along
         the periodic axis, padded along the others.
+    outer_bond_type : int, optional
+        Bond type (>= 2) of the bonds within the outermost layer (the largest z, the
+        adventitial face; :func:`set_outer_bond_type`), e.g. for the stronger outer layer of
+        the residual-stress scenes (paper section 4.3). Default: every bond type 1.
 
     Returns
     -------
@@ -458,8 +505,10 @@ def hcp_strip(length: float = 7210.0, width: float = 2810.0, thickness: float = 
     pad = _check_range("pad", pad, 0.0, math.inf)
     _check_size(thickness / layer_spacing(radius) * length / row_spacing(radius)
                 * width / (2 * radius), max_cells)
+    _check_outer_bond_type(outer_bond_type)  # before building
     if periodic is not None:
-        return _periodic_strip(periodic, length, width, thickness, radius, pad)
+        return set_outer_bond_type(_periodic_strip(periodic, length, width, thickness, radius,
+                                                   pad), outer_bond_type)
     n_layers = _n_layers(thickness, radius)
     _check_length("length", length, radius, 2.0 * radius + radius / math.sqrt(3.0))
     _check_length("width", width, radius, 3.0 * radius)
@@ -468,11 +517,12 @@ def hcp_strip(length: float = 7210.0, width: float = 2810.0, thickness: float = 
     x, u, k = _planar_sites(length, radius, np.full(n_layers, 0.5), u_hi)
     pos = _centre_bbox(np.column_stack([x, u * d, k * layer_spacing(radius)]), [0, 1, 2])
     radii = np.full(len(pos), radius)
-    return Lattice(positions=pos, radius=radii, layer=k, bonds=find_bonds(pos, radii, STRIP_TOL),
-                   box=_box(pos, radii, pad), geometry="strip", n_layers=n_layers,
-                   tol=STRIP_TOL,
-                   params=dict(length=length, width=width, thickness=thickness, radius=radius,
-                               pad=pad))
+    out = Lattice(positions=pos, radius=radii, layer=k, bonds=find_bonds(pos, radii, STRIP_TOL),
+                  box=_box(pos, radii, pad), geometry="strip", n_layers=n_layers,
+                  tol=STRIP_TOL,
+                  params=dict(length=length, width=width, thickness=thickness, radius=radius,
+                              pad=pad))
+    return set_outer_bond_type(out, outer_bond_type)
 
 
 def _periodic_strip(axis: str, length: float, width: float, thickness: float, radius: float,
@@ -513,7 +563,7 @@ def _periodic_strip(axis: str, length: float, width: float, thickness: float, ra
 def ring(inner_radius: float = 1400.0, thickness: float = 320.0, length: float = 320.0,
          radius: float = 36.0, angle: float = 360.0, cut: bool = True,
          tol: float | None = None, pad: float = DEFAULT_PAD, equal_counts: bool = False,
-         max_cells: int | None = None) -> Lattice:
+         max_cells: int | None = None, outer_bond_type: int | None = None) -> Lattice:
     """Ring or ring segment about the x axis, made by bending planar HCP layers.
 
     Layer k has its cell centres at radius r_k = inner_radius + R + k 2R sqrt(2/3); its lattice
@@ -567,18 +617,22 @@ def ring(inner_radius: float = 1400.0, thickness: float = 320.0, length: float =
     max_cells : int, optional
         Refuse a sample of more cells than this (default ``MAX_CELLS``), see
         :func:`hcp_strip`.
+    outer_bond_type : int, optional
+        Bond type (>= 2) of the bonds within the outermost layer (the largest radius, the
+        adventitial side), see :func:`set_outer_bond_type`. Default: every bond type 1.
 
     Returns
     -------
     Lattice
     """
     return _bent_lattice("ring", inner_radius, thickness, length, radius, angle, cut, tol, pad,
-                         equal_counts, max_cells)
+                         equal_counts, max_cells, outer_bond_type)
 
 
 def tube(inner_radius: float = 1400.0, thickness: float = 320.0, length: float = 3000.0,
          radius: float = 36.0, tol: float | None = None, pad: float = DEFAULT_PAD,
-         equal_counts: bool = False, max_cells: int | None = None) -> Lattice:
+         equal_counts: bool = False, max_cells: int | None = None,
+         outer_bond_type: int | None = None) -> Lattice:
     """Closed tube about the x axis: a full ring without cut of the given axial length.
 
     See :func:`ring` for the construction and for what bending does to the neighbour
@@ -602,19 +656,24 @@ def tube(inner_radius: float = 1400.0, thickness: float = 320.0, length: float =
         Same number of cells per row in every layer (bent slab).
     max_cells : int, optional
         Refuse a sample of more cells than this (default ``MAX_CELLS``).
+    outer_bond_type : int, optional
+        Bond type (>= 2) of the bonds within the outermost layer, see
+        :func:`set_outer_bond_type`. Default: every bond type 1.
 
     Returns
     -------
     Lattice
     """
     return _bent_lattice("tube", inner_radius, thickness, length, radius, 360.0, False, tol, pad,
-                         equal_counts, max_cells)
+                         equal_counts, max_cells, outer_bond_type)
 
 
 def _bent_lattice(geometry: str, inner_radius: float, thickness: float, length: float,
                   radius: float, angle: float, cut: bool, tol: float | None, pad: float,
-                  equal_counts: bool, max_cells: int | None) -> Lattice:
+                  equal_counts: bool, max_cells: int | None,
+                  outer_bond_type: int | None = None) -> Lattice:
     """Shared builder of :func:`ring` and :func:`tube` (arguments as there)."""
+    _check_outer_bond_type(outer_bond_type)  # before building
     inner_radius = _check_positive("inner_radius", inner_radius)
     thickness = _check_positive("thickness", thickness)
     length = _check_positive("length", length)
@@ -660,12 +719,13 @@ def _bent_lattice(geometry: str, inner_radius: float, thickness: float, length: 
     bonds = find_bonds(pos, radii, tol)
     if is_open:
         bonds = bonds[~crosses_cut(pos, bonds)]
-    return Lattice(positions=pos, radius=radii, layer=k, bonds=bonds, box=_box(pos, radii, pad),
-                   geometry=geometry, n_layers=n_layers, axis=np.array([1.0, 0.0, 0.0]),
-                   centre=np.zeros(3), layer_radii=r_k, angle=angle, cut=is_open, tol=tol,
-                   params=dict(inner_radius=inner_radius, thickness=thickness, length=length,
-                               radius=radius, angle=angle, cut=cut, tol=tol, pad=pad,
-                               equal_counts=equal_counts))
+    out = Lattice(positions=pos, radius=radii, layer=k, bonds=bonds, box=_box(pos, radii, pad),
+                  geometry=geometry, n_layers=n_layers, axis=np.array([1.0, 0.0, 0.0]),
+                  centre=np.zeros(3), layer_radii=r_k, angle=angle, cut=is_open, tol=tol,
+                  params=dict(inner_radius=inner_radius, thickness=thickness, length=length,
+                              radius=radius, angle=angle, cut=cut, tol=tol, pad=pad,
+                              equal_counts=equal_counts))
+    return set_outer_bond_type(out, outer_bond_type)
 
 
 # --------------------------------------------------------------------------------------------
