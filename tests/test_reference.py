@@ -485,7 +485,10 @@ def test_model_files_hold_the_papers_values():
         m = models.parameters(name)
         assert (m["E"], m["gamma"]) == pytest.approx((ref.PARAMS[name]["E"],
                                                       ref.PARAMS[name]["gamma"]), rel=1e-15)
+    # the outer layer as increases in percent over Table 3 (their defaults: the paper's values)
     outer = models.parameters("residual_outer_layer")
-    assert (outer["kBT_c_outer"], outer["kBT_x_outer"]) == pytest.approx(
+    t3 = models.parameters("table3_wmlc_neohookean")
+    assert (t3["kBT_c"] * (1 + outer["outer_increase_c"] / 100),
+            t3["kBT_x"] * (1 + outer["outer_increase_x"] / 100)) == pytest.approx(
         (ref.PARAMS["residual_outer_layer"]["kBT_c"], ref.PARAMS["residual_outer_layer"]["kBT_x"]),
-        rel=1e-15)
+        rel=1e-14)
