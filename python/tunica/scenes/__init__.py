@@ -4,6 +4,8 @@ and reads its results.
 
 - :mod:`tunica.scenes.stretch`: uniaxial stretch tests (paper section 4.1), decks
   ``stretch_circ.in`` and ``stretch_axial.in``.
+- :mod:`tunica.scenes.opening`: residual stress and opening angles (paper section 4.3),
+  decks ``opening_ring.in`` and ``opening_strip.in``.
 
 To add a scene: a deck in ``inputs/`` that includes the layers it needs and declares its own
 variables with ``tunica param``, a package ``tunica/scenes/<name>/`` with ``DECKS`` (the deck
@@ -13,4 +15,4 @@ files), ``run(...)`` and ``load(...)`` (see the stretch package), and a line in 
 from __future__ import annotations
 
 #: scene name -> module
-SCENES = {"stretch": "tunica.scenes.stretch"}
+SCENES = {"stretch": "tunica.scenes.stretch", "opening": "tunica.scenes.opening"}
