@@ -109,3 +109,125 @@ def test_scene_registered():
         assert (INPUTS / name).is_file()
     params = opening.variables("ring")
     assert {"outer_increase_c", "outer_increase_x", "angle", "inner_radius", "ftol"} <= set(params)
+
+
+# --------------------------------------------------------------------------------------------
+# the multilayer estimate against the paper's and MODEL.md's checked numbers
+# --------------------------------------------------------------------------------------------
+def test_pair_length_is_models_checked_indentation():
+    """MODEL.md 4 (checked): an isolated Table 3 pair sits at d = 0.160 R (circumferential)
+    and 0.30 R (axial); the numpy closed forms of the estimate agree with the plugin's laws."""
+    from tunica import laws
+
+    est = opening.estimate
+    p = est.base_parameters()
+    d_c = 2.0 - est.pair_length(p["kBT_c"], p["lmax_c"], p["C_c"]) / 36.0
+    d_x = 2.0 - est.pair_length(p["kBT_x"], p["lmax_x"], p["C_x"]) / 36.0
+    assert (round(d_c, 3), round(d_x, 2)) == (0.160, 0.30)
+    assert d_c == pytest.approx(laws.pair_indentation(p["kBT_c"], p["lmax_c"], p["C_c"]),
+                                rel=1e-9)
+    assert d_x == pytest.approx(laws.pair_indentation(p["kBT_x"], p["lmax_x"], p["C_x"]),
+                                rel=1e-9)
+
+
+def test_estimate_signs_and_limits():
+    est = opening.estimate
+    # a stronger bond is a shorter bond; no increase, no strain
+    assert est.bond_strain(20, 20, 1.0) < 0 and est.bond_strain(20, 20, 0.5) < 0
+    assert est.layer_eigenstrain(0, 0, "c") == 0.0 and est.layer_eigenstrain(0, 0, "x") == 0.0
+    # only kBT_x up: the circumferential bonds keep their length, the layer shortens axially
+    assert est.layer_eigenstrain(0, 450, "c") == 0.0 and est.layer_eigenstrain(0, 450, "x") < 0
+    # two layers, one of them strained: the bimetal strip, kappa = e / d
+    assert est.multilayer_curvature(-1e-3, 2, 50.0) == pytest.approx(-1e-3 / 50.0, rel=1e-14)
+    # n layers: 6 e / (n (n + 1) d)
+    assert est.multilayer_curvature(-1e-3, 5, 50.0) == pytest.approx(-6e-3 / (30 * 50.0))
+    # the arc of a cut ring: alpha = pi - kappa L / 2
+    assert est.opening_change(-0.01, 1000.0) == pytest.approx(math.degrees(0.005))
+    with pytest.raises(ValueError, match="geometry = 'tube'"):
+        est.curvature_change("tube", 5, 5)
+    with pytest.raises(ValueError, match="direction = 'r'"):
+        est.layer_eigenstrain(5, 5, "r")
+
+
+# --------------------------------------------------------------------------------------------
+# the scenes on small samples
+# --------------------------------------------------------------------------------------------
+#: a full ring of inner radius 0.5 mm (733 cells, 5 layers), an axial strip of 2 x 0.25 mm
+#: (387 cells); both increases 20 % for a clear signal (the paper's +5 % is 4 x weaker)
+SMALL_RING = dict(inner_radius=500.0, length=200.0)
+INCREASE = dict(outer_increase_c=20.0, outer_increase_x=20.0)
+NONE = dict(outer_increase_c=0.0, outer_increase_x=0.0)
+
+
+@pytest.fixture(scope="module")
+def tmp(tmp_path_factory):
+    return tmp_path_factory.mktemp("opening")
+
+
+def _run(tmp, geometry, name, **kw):
+    return opening.run(geometry, progress=False, out=str(tmp / name), datadir=str(tmp / "data"),
+                       **kw)
+
+
+@pytest.fixture(scope="module")
+def ring(tmp):
+    return _run(tmp, "ring", "ring", **SMALL_RING, **INCREASE, trace=20)
+
+
+@pytest.fixture(scope="module")
+def strip(tmp):
+    return _run(tmp, "strip", "strip", **INCREASE)
+
+
+def test_ring_opens_as_estimated(ring):
+    """The cut ring opens (curvature towards the lumen down, opening angle up), by the
+    multilayer estimate's amount to a factor 2 (measured: 1.25 x the curvature change,
+    1.4 x the opening)."""
+    assert ring.status == "finished" and ring.n_layers == 5
+    dk, da = ring.estimated()
+    assert ring.curvature_change < 0 and ring.opening > 0
+    assert 0.5 < ring.curvature_change / dk < 2.0
+    assert 0.5 < ring.opening / da < 2.0
+    # the measured opening is the arc's: alpha = pi - Phi / 2 of the mid-surface, to 20 %
+    arc = opening.estimate.opening_change(ring.curvature_change, ring.reference.arc_length)
+    assert ring.opening == pytest.approx(arc, rel=0.2)
+
+
+def test_strip_bends_towards_its_outer_face(strip):
+    """The outer layer (largest z) wants to be shorter, the layers under it hold it: like a
+    bimetal strip the wall curls towards the shorter layer. Its ends rise towards +z above
+    its middle (outer face concave, centre of curvature on the outer side: negative
+    curvature), by the estimate's amount to a factor 2 (measured: 1.1 x)."""
+    assert strip.reference.curvature == pytest.approx(0.0, abs=1e-6)
+    assert strip.curvature_change < 0
+    dk, _ = strip.estimated()
+    assert 0.5 < strip.curvature_change / dk < 2.0
+    frame = opening.result.load_frame(f"{strip.out}_final.dump")
+    mid = frame["i_layer"] == 2
+    x, z = frame["x"][mid], frame["z"][mid]
+    ends = np.abs(x) > 0.8 * np.abs(x).max()
+    centre = np.abs(x) < 0.1 * np.abs(x).max()
+    assert z[ends].mean() > z[centre].mean()
+
+
+@pytest.mark.parametrize("geometry", ["ring", "strip"])
+def test_homogeneous_wall_does_not_open(tmp, geometry):
+    kw = SMALL_RING if geometry == "ring" else {}
+    res = _run(tmp, geometry, f"{geometry}_0", **kw, **NONE)
+    assert abs(res.curvature_change) < 1e-6
+    if geometry == "ring":
+        assert abs(res.opening) < 1e-4
+    else:
+        assert abs(res.final.curvature) < 1e-6
+
+
+def test_energy_decreases_monotonically_under_minimize(ring):
+    """The relaxation with the stronger outer layer (cg, one try): the energy every 20
+    iterations never rises (round-off of 1e-13 relative allowed)."""
+    trace = opening.energy_trace(ring.out)
+    pe = trace["PotEng"]
+    assert len(pe) > 10
+    assert ring.iterations[1] > 0
+    rise = np.diff(pe)
+    assert np.all(rise <= 1e-13 * np.abs(pe[:-1])), rise.max()
+    assert pe[-1] < pe[0]

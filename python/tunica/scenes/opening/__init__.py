@@ -28,9 +28,12 @@ from typing import Any, Callable
 
 from ... import decks, inputs_dir, runner
 from .measure import fit_circle, opening_angle, signed_curvature
-from .result import OpeningResult, WallState, load, measure_frame, measure_state
+from . import estimate
+from .result import (OpeningResult, WallState, energy_trace, load, measure_frame,
+                     measure_state)
 
-__all__ = ["DECKS", "GEOMETRIES", "OpeningResult", "WallState", "deck", "fit_circle", "load",
+__all__ = ["DECKS", "GEOMETRIES", "OpeningResult", "WallState", "deck", "energy_trace",
+           "estimate", "fit_circle", "load",
            "measure_frame", "measure_state", "opening_angle", "run", "signed_curvature",
            "variables"]
 

@@ -31,11 +31,14 @@ class WallState:
     sector_angle : float
         Central angle Phi [deg] of the mid-surface arc: its arc length (along the middle
         layer's cells in reference order) times the curvature.
+    arc_length : float
+        That arc length [um].
     """
 
     curvature: float
     opening_angle: float
     sector_angle: float
+    arc_length: float = math.nan
 
 
 @dataclass
@@ -57,6 +60,8 @@ class OpeningResult:
     iterations, seconds : (2,) arrays
         Minimiser iterations and wall time of the two stages.
     cells : int
+    n_layers : int
+        Radial layers of the wall.
     """
 
     out: Path
@@ -69,6 +74,7 @@ class OpeningResult:
     iterations: np.ndarray = field(default_factory=lambda: np.zeros(2))
     seconds: np.ndarray = field(default_factory=lambda: np.zeros(2))
     cells: int = 0
+    n_layers: int = 0
 
     @property
     def opening(self) -> float:
@@ -80,6 +86,18 @@ class OpeningResult:
         """Curvature change of the mid-surface [1/mm] (final - reference; < 0: bent towards
         the outer side)."""
         return self.final.curvature - self.reference.curvature
+
+    def estimated(self, model: str = "table3_wmlc_neohookean") -> tuple[float, float]:
+        """The multilayer estimate (:mod:`.estimate`) of this run's curvature change [1/mm]
+        and, for a ring, of its opening angle gained [deg] (nan for a strip), from the
+        increases, the layer count and the reference arc length of the mid-surface."""
+        from . import estimate
+
+        dk = estimate.curvature_change(self.geometry, self.increase_c, self.increase_x,
+                                       self.n_layers, model=model)
+        da = (estimate.opening_change(dk, self.reference.arc_length)
+              if self.geometry == "ring" else math.nan)
+        return dk, da
 
 
 def _middle_layers(layer: np.ndarray) -> np.ndarray:
@@ -156,7 +174,8 @@ def measure_state(positions: np.ndarray, reference: np.ndarray, layer: np.ndarra
         ahead = centre(inner & (s > mid) & (s <= mid + 3 * step))
         behind = centre(inner & (s < mid) & (s >= mid - 3 * step))
         alpha = math.degrees(opening_angle(tip_a, m, tip_b, ahead - behind, inward))
-    return WallState(curvature=kappa * 1e3, opening_angle=alpha, sector_angle=sector)
+    return WallState(curvature=kappa * 1e3, opening_angle=alpha, sector_angle=sector,
+                     arc_length=float(arc))
 
 
 def _header_value(header: list[str], key: str) -> float:
@@ -193,10 +212,44 @@ def load(out: str | os.PathLike) -> OpeningResult:
     geometry = "ring" if ": ring," in first else "strip"
     if table.status != "finished":
         raise RuntimeError(f"{out}.dat: the run did not finish ({table.status_line or 'no status line: running or killed'})")
-    ref = measure_frame(load_frame(f"{out}_reference.dump"), geometry)
+    ref_frame = load_frame(f"{out}_reference.dump")
+    ref = measure_frame(ref_frame, geometry)
     fin = measure_frame(load_frame(f"{out}_final.dump"), geometry)
     return OpeningResult(out=out, geometry=geometry, status=table.status,
                          increase_c=_header_value(table.header, "outer_increase_c"),
                          increase_x=_header_value(table.header, "outer_increase_x"),
                          reference=ref, final=fin, iterations=table["iters"],
-                         seconds=table["seconds"], cells=int(table["cells"][0]))
+                         seconds=table["seconds"], cells=int(table["cells"][0]),
+                         n_layers=int(ref_frame["i_layer"].max()) + 1)
+
+
+def energy_trace(out: str | os.PathLike) -> dict[str, np.ndarray]:
+    """The thermo lines of the final stage of a run with ``-var trace N`` (N > 0), from
+    ``<out>.log`` between "opening: trace start" and "opening: trace end": {column name
+    (Step, PotEng, Fmax, ...): values}, the rows of every minimize call of the stage in order
+    (a retry's first row repeats the previous call's last)."""
+    path = Path(f"{out}.log")
+    rows: list[list[float]] = []
+    names: list[str] | None = None
+    inside = in_table = False
+    for line in formats.open_text(path):
+        if line.startswith("opening: trace start"):
+            inside = True
+        elif line.startswith("opening: trace end"):
+            break
+        elif inside:
+            words = line.split()
+            if words[:1] == ["Step"]:
+                names, in_table = words, True
+            elif line.startswith("Loop time"):
+                in_table = False
+            elif in_table and names and len(words) == len(names):
+                try:
+                    rows.append([float(w) for w in words])
+                except ValueError:
+                    in_table = False
+    if not rows:
+        raise formats.FormatError(f"{path}: no thermo lines between 'opening: trace start' and "
+                                  f"'opening: trace end' (run the deck with -var trace N > 0)")
+    data = np.array(rows)
+    return {name: data[:, k] for k, name in enumerate(names)}
