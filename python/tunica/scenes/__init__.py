@@ -15,4 +15,5 @@ files), ``run(...)`` and ``load(...)`` (see the stretch package), and a line in 
 from __future__ import annotations
 
 #: scene name -> module
-SCENES = {"stretch": "tunica.scenes.stretch", "opening": "tunica.scenes.opening"}
+SCENES = {"stretch": "tunica.scenes.stretch", "opening": "tunica.scenes.opening",
+          "stent": "tunica.scenes.stent"}
