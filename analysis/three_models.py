@@ -38,6 +38,10 @@ def main() -> None:
                         help="folder of the figure (the README's; made if missing)")
     parser.add_argument("--lo", type=float, default=1.1)
     parser.add_argument("--hi", type=float, default=1.33)
+    parser.add_argument("--lambda-max", type=float, default=1.36,
+                        help="last stretch of every run (1.36: past the data's 1.33; the JKR "
+                             "runs would otherwise go on to rupture, ~1.5, for minutes more)")
+    parser.add_argument("--nprocs", type=int, default=1, help="MPI ranks per run")
     args = parser.parse_args()
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -57,8 +61,9 @@ def main() -> None:
                       f"{ev.result.lam[-1]:.3f}, "
                       f"{'cached' if ev.cached else f'{ev.wall:.1f} s'}", flush=True)
 
-            res = calibration.Model(f"{out}_cache", {"sample": "paper", "model": model_file},
-                                    progress).curve(direction, {})
+            res = calibration.Model(f"{out}_cache", {"sample": "paper", "model": model_file,
+                                                     "lambda_max": args.lambda_max},
+                                    progress, nprocs=args.nprocs).curve(direction, {})
             curves.append(experiment.Curve(res.lam, res.sigma, label))
             row = {"direction": direction, "model": label, "status": res.status,
                    "lock": float(res.lambda_lock), "last_stretch": float(res.lam[-1]),
