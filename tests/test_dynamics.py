@@ -236,7 +236,7 @@ def relax(tmp: Path, name: str, **variables):
                   dyn_ftol=0.01, ftol=0.01)
     values.update(variables)
     runner.run_deck(SCENE, values, in_process=False, cwd=tmp, timeout=300)
-    table = np.loadtxt(f"{out}.dat", usecols=range(1, 9))
+    table = np.loadtxt(f"{out}.dat", usecols=range(1, 10))
     x = formats.read_dump(f"{out}.dump")[-1].positions
     return table, x
 
@@ -261,6 +261,18 @@ def test_dynamics_end_state_is_minimize_equilibrium(tmp, by_minimize, integrator
     pull, pull_m = table[1], table_m[1]
     assert pull[4] == pytest.approx(pull_m[4], rel=1e-5)   # pyy [kPa]
     assert pull[5] == pytest.approx(pull_m[5], rel=1e-5)   # grip force [nN]
+
+
+def test_new_time_step_when_the_stiffness_rises(tmp, by_minimize):
+    """dt auto at 0.8 x the bound of the generated lattice: relaxing it stiffens the strip
+    (lambda_G 33460 -> 42700 nN/um), the check every 100 steps takes a new time step, the stage
+    goes on to the same end state"""
+    table_m, x_m = by_minimize
+    table, x = relax(tmp, "recheck", integrator="brownian", dt_safety=0.8, dyn_recheck=100)
+    assert table[0, 8] >= 1                      # new time steps in the relax stage
+    assert np.all(table[:, 2] <= 0.01)
+    np.testing.assert_allclose(x, x_m, rtol=0, atol=POS_TOL)
+    assert table[1, 4] == pytest.approx(table_m[1, 4], rel=1e-5)
 
 
 @pytest.mark.parametrize("integrator", ["brownian", "viscous"])
