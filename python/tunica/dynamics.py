@@ -32,17 +32,42 @@ import numpy as np
 
 
 def euler_dt_limit(lam: float, damping: float) -> float:
-    """Largest stable time step [us] of explicit Euler, b dX/dt = F: 2 b / lambda.
+    """Largest stable time step of explicit Euler, b dX/dt = F: 2 b / lambda.
 
-    lam : largest stiffness eigenvalue [nN/um]; damping : b [nN us/um]."""
+    Parameters
+    ----------
+    lam : float
+        Largest stiffness eigenvalue (or a bound of it) [nN/um].
+    damping : float
+        b [nN us/um].
+
+    Returns
+    -------
+    float
+        The time step [us] above which the stiffest mode grows.
+    """
     return 2.0 * damping / lam
 
 
 def viscous_dt_limit(lam: float, damping: float, mass: float) -> float:
-    """Largest stable time step [us] of velocity Verlet with the drag -b v (fix nve + fix
-    viscous), mass m [pg]: (sqrt(b^2 + 4 m lambda) - b) / lambda (module docstring).
+    """Largest stable time step of velocity Verlet with the drag -b v (fix nve + fix viscous):
+    (sqrt(b^2 + 4 m lambda) - b) / lambda (module docstring).
 
-    It decreases with lambda, so a bound on lambda_max gives a safe step."""
+    Parameters
+    ----------
+    lam : float
+        Stiffness eigenvalue [nN/um]; the limit decreases with it, so a bound on lambda_max
+        gives a safe step (and lam -> 0 gives 2 m / b, the limit of the drag alone).
+    damping : float
+        b [nN us/um].
+    mass : float
+        m [pg].
+
+    Returns
+    -------
+    float
+        The time step [us] above which the mode grows.
+    """
     return (math.sqrt(damping * damping + 4.0 * mass * lam) - damping) / lam
 
 
