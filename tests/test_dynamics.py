@@ -150,21 +150,29 @@ minimize 0 1e-6 20000 200000
 """
 
 
-def dynamics_from_equilibrium(tmp: Path, **variables) -> dict[str, float]:
-    """Minimize the strip, then one stage of protocols/dynamics with `variables`; returns the
-    protocol's output variables."""
+def dynamics_stage(tmp: Path, equilibrate: bool = True, **variables):
+    """One stage of protocols/dynamics with `variables` on the strip (minimized first, or from
+    its generated lattice); returns the protocol's output variables and the initial and final
+    positions by atom ID [um]."""
     lmp = new_lmp()
     try:
-        lmp.commands_string(strip_deck(tmp / "data") + EQUILIBRATE)
+        lmp.commands_string(strip_deck(tmp / "data") + (EQUILIBRATE if equilibrate else ""))
+        x0 = by_id(lmp, "x").copy()
         for k, v in variables.items():
             lmp.command(f"variable {k} index {v}")
         for part in ("settings", "timestep", "run"):
             lmp.command(f"include {INPUTS}/protocols/dynamics/{part}.in")
         names = ("dyn_lambda", "dyn_dt_bound", "dyn_dt", "dyn_mass", "dyn_nsteps", "dyn_fmax",
                  "dyn_diverged", "dyn_conv")
-        return {k: lmp.extract_variable(k) for k in names}
+        return {k: lmp.extract_variable(k) for k in names}, x0, by_id(lmp, "x").copy()
     finally:
         lmp.close()
+
+
+def dynamics_from_equilibrium(tmp: Path, **variables) -> dict[str, float]:
+    """Minimize the strip, then one stage of protocols/dynamics with `variables`; returns the
+    protocol's output variables."""
+    return dynamics_stage(tmp, True, **variables)[0]
 
 
 @pytest.fixture(scope="module")
@@ -213,6 +221,25 @@ def test_bound_is_real(tmp, equilibrium, integrator):
     assert below["dyn_fmax"] < 1.0
     above = dynamics_from_equilibrium(tmp, **common, dt=repr(1.05 * limit))
     assert above["dyn_diverged"] == 1 and above["dyn_nsteps"] < STEPS
+
+
+def test_both_integrators_follow_the_overdamped_path(tmp):
+    """the relaxation of the generated lattice over 5 us (5 pair relaxation times) by either
+    integrator at its auto time step = the path of b dX/dt = F by Euler at dt = 0.002 us, to
+    1 % of the displacement (viscous: the inertia m / b = 0.04 us is negligible)"""
+    fixed = dict(dyn_ftol=0, dyn_thermo=0, dyn_require="no", dyn_recheck=0)
+    t_end = 5.0
+    _, x0, ref = dynamics_stage(tmp, False, integrator="brownian", dt=0.002,
+                                dyn_steps=int(t_end / 0.002), **fixed)
+    scale = np.linalg.norm(ref - x0)
+    assert np.abs(ref - x0).max() > 10.0   # um: the lattice moves
+    for integrator in ("brownian", "viscous"):
+        auto, _, _ = dynamics_stage(tmp, False, integrator=integrator, dyn_steps=1, **fixed)
+        steps = int(round(t_end / auto["dyn_dt"]))
+        out, _, x = dynamics_stage(tmp, False, integrator=integrator,
+                                   dt=repr(t_end / steps), dyn_steps=steps, **fixed)
+        assert out["dyn_nsteps"] == steps and out["dyn_diverged"] == 0
+        assert np.linalg.norm(x - ref) / scale < 1e-2, integrator
 
 
 def test_dt_above_bound_is_refused_or_warned(tmp):
