@@ -13,7 +13,9 @@ against minimize.
    both integrators, at force tolerances 1 and 0.01 nN: steps, CPU seconds, the largest
    position difference to minimize, the stress and grip force differences; b x 0.1 and x 10.
 
-Writes <out>.json and prints markdown tables. About two minutes on one core (CPU seconds are
+Writes <out>.json, <figures>/dynamics_stability.png (the largest force against the step just
+below and above the limit; the relaxation of the generated lattice against time by both
+integrators and a fine Euler path) and prints markdown tables. About two minutes on one core (CPU seconds are
 quoted: wall times depend on the machine's load).
 """
 
@@ -77,12 +79,19 @@ def stiffness(inputs, datadir, size, equilibrate: bool) -> dict:
                 hessian_cpu_s=t_h)
 
 
-def stage(inputs, datadir, size, steps: int, **variables) -> dict:
+def stage(inputs, datadir, size, steps: int, log: Path | None = None, equilibrate: bool = True,
+          thermo: int = 5, **variables) -> dict:
+    """One stage of protocols/dynamics (fixed steps) on the strip, from its minimize equilibrium
+    or its generated lattice; with `log`, thermo every `thermo` steps goes there."""
     import tunica
 
-    lmp = tunica.lammps(cmdargs=QUIET)
+    args = QUIET if log is None else ["-log", str(log), "-screen", "none", "-nocite"]
+    lmp = tunica.lammps(cmdargs=args)
     try:
-        lmp.commands_string(strip_commands(inputs, datadir, size) + EQUILIBRATE)
+        lmp.commands_string(strip_commands(inputs, datadir, size)
+                            + (EQUILIBRATE if equilibrate else ""))
+        if log is not None:
+            lmp.command(f"variable dyn_thermo index {thermo}")
         for k, v in variables.items():
             lmp.command(f"variable {k} index {v}")
         lmp.command(f"variable dyn_steps index {steps}")
@@ -99,7 +108,16 @@ def stage(inputs, datadir, size, steps: int, **variables) -> dict:
         lmp.close()
 
 
-def stability(inputs, datadir, size, lam: float, factors, steps=3000, damping=5400.0) -> list:
+def thermo_series(log: Path) -> dict:
+    """Step, Time and v_dyn_f of the last run in a LAMMPS log."""
+    from lammps.formats import LogFile
+
+    run = LogFile(str(log)).runs[-1]
+    return {k: np.asarray(run[k], float) for k in ("Step", "Time", "v_dyn_f")}
+
+
+def stability(inputs, datadir, size, lam: float, factors, steps=3000, damping=5400.0,
+              logdir: Path | None = None) -> list:
     from tunica import dynamics
 
     rows = []
@@ -112,11 +130,13 @@ def stability(inputs, datadir, size, lam: float, factors, steps=3000, damping=54
         rows.append(dict(integrator=integrator, factor="bound", dt=auto["dyn_dt_bound"],
                          bound_over_limit=auto["dyn_dt_bound"] / limit, limit=limit))
         for f in factors:
-            r = stage(inputs, datadir, size, steps, integrator=integrator, damping=damping,
-                      dt=repr(f * limit))
+            log = (logdir / f"stab_{integrator}_{f:g}.log"
+                   if logdir is not None and f in (0.99, 1.01) else None)
+            r = stage(inputs, datadir, size, steps, log=log, integrator=integrator,
+                      damping=damping, dt=repr(f * limit))
             rows.append(dict(integrator=integrator, factor=f, dt=f * limit, limit=limit,
                              diverged=int(r["dyn_diverged"]), steps=int(r["dyn_nsteps"]),
-                             fmax=r["dyn_fmax"]))
+                             fmax=r["dyn_fmax"], log=str(log) if log else None))
     return rows
 
 
@@ -159,6 +179,54 @@ def end_states(tmp: Path, size) -> list:
     return rows
 
 
+def relaxation_paths(inputs, datadir, size, logdir: Path, t_end: float = 200.0) -> dict:
+    """fmax against time relaxing the generated lattice: both integrators at their auto dt and
+    Euler at dt = 0.01 us (the reference path)"""
+    out = {}
+    for label, integrator, dt in (("brownian, auto dt", "brownian", 0),
+                                  ("viscous, auto dt", "viscous", 0),
+                                  ("Euler, dt = 0.01 us", "brownian", 0.01)):
+        if dt == 0:
+            dt = stage(inputs, datadir, size, 1, equilibrate=False, integrator=integrator,
+                       dt=0, dyn_recheck=0)["dyn_dt"]
+        log = logdir / f"path_{integrator}_{dt:g}.log"
+        stage(inputs, datadir, size, int(round(t_end / dt)), log=log, equilibrate=False,
+              thermo=1, integrator=integrator, dt=repr(dt), dyn_recheck=0)
+        out[label] = thermo_series(log)
+    return out
+
+
+def figure(stab: list, paths: dict, png: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 3.8))
+    styles = {"brownian": "C0", "viscous": "C3"}
+    for r in stab:
+        if not r.get("log"):
+            continue
+        d = thermo_series(Path(r["log"]))
+        a.semilogy(d["Step"] - d["Step"][0], d["v_dyn_f"], color=styles[r["integrator"]],
+                   ls="-" if r["factor"] < 1 else "--",
+                   label=f"{r['integrator']}, dt = {r['factor']:g} x limit")
+    a.set_xlabel("step (from the minimize equilibrium)")
+    a.set_ylabel("largest force component [nN]")
+    a.set_title("(a) just below and just above the stable limit")
+    a.legend(fontsize=8)
+    for (label, d), c in zip(paths.items(), ("C0", "C3", "k")):
+        b.loglog(d["Time"] - d["Time"][0] + 1e-3, d["v_dyn_f"], color=c,
+                 ls=":" if c == "k" else "-", label=label)
+    b.set_xlabel("time t [us] (1 us = b / k of a bonded pair)")
+    b.set_ylabel("largest force component [nN]")
+    b.set_title("(b) relaxation of the generated lattice")
+    b.legend(fontsize=8)
+    fig.tight_layout()
+    png.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(png, dpi=120)
+
+
 def table(rows: list, keys: list, fmt: dict | None = None) -> str:
     fmt = fmt or {}
     lines = ["| " + " | ".join(keys) + " |", "|" + "---|" * len(keys)]
@@ -174,6 +242,8 @@ def table(rows: list, keys: list, fmt: dict | None = None) -> str:
 def main(argv=None) -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--out", default="results/dynamics_check", help="output prefix")
+    p.add_argument("--figures", default="doc/figures",
+                   help="folder of dynamics_stability.png")
     p.add_argument("--sizes", nargs="+", default=["600x400x150", "1200x800x150"],
                    help="strips LxWxT [um] for the stiffness table (the first one for the rest)")
     args = p.parse_args(argv)
@@ -198,7 +268,10 @@ def main(argv=None) -> None:
                 {"lambda_G": ".6g", "lambda_max": ".6g", "ratio": ".3f",
                  "gershgorin_of_H": ".6g"}))
     lam = stiff[0]["lambda_max"]
-    stab = stability(inputs, datadir, sizes[0], lam, (0.9, 0.95, 0.99, 1.01, 1.05, 1.1))
+    stab = stability(inputs, datadir, sizes[0], lam, (0.9, 0.95, 0.99, 1.01, 1.05, 1.1),
+                     logdir=tmp)
+    figure(stab, relaxation_paths(inputs, datadir, sizes[0], tmp),
+           Path(args.figures) / "dynamics_stability.png")
     print()
     print(table(stab, ["integrator", "factor", "dt", "limit", "bound_over_limit", "diverged",
                        "steps", "fmax"],
