@@ -257,12 +257,12 @@ def test_dt_above_bound_is_refused_or_warned(tmp):
 
 
 # ------------------------------------------------------------------ end state = minimize
-def relax(tmp: Path, name: str, **variables):
+def relax(tmp: Path, name: str, nprocs: int = 1, **variables):
     out = tmp / name
     values = dict(SMALL, out=out, datadir=tmp / "data", stretch=1.05, dyn_thermo=0,
                   dyn_ftol=0.01, ftol=0.01)
     values.update(variables)
-    runner.run_deck(SCENE, values, in_process=False, cwd=tmp, timeout=300)
+    runner.run_deck(SCENE, values, nprocs=nprocs, in_process=False, cwd=tmp, timeout=300)
     table = np.loadtxt(f"{out}.dat", usecols=range(1, 10))
     x = formats.read_dump(f"{out}.dump")[-1].positions
     return table, x
@@ -288,6 +288,19 @@ def test_dynamics_end_state_is_minimize_equilibrium(tmp, by_minimize, integrator
     pull, pull_m = table[1], table_m[1]
     assert pull[4] == pytest.approx(pull_m[4], rel=1e-5)   # pyy [kPa]
     assert pull[5] == pytest.approx(pull_m[5], rel=1e-5)   # grip force [nN]
+
+
+@pytest.mark.mpi
+def test_dynamics_mpi_matches_serial(tmp):
+    """relax + 5 % pull on 2 ranks (brownian, force tolerance 1 nN): the same steps, positions
+    and stress as on one (fix nve + viscous are stock LAMMPS fixes as well; the viscous run
+    takes 5 x the steps, too long for CI under mpiexec)"""
+    runs = [relax(tmp, f"np{n}", nprocs=n, integrator="brownian", dyn_ftol=1.0)
+            for n in (1, 2)]
+    (t1, x1), (t2, x2) = runs
+    np.testing.assert_allclose(t2[:, 1], t1[:, 1], rtol=0, atol=0)   # steps
+    np.testing.assert_allclose(x2, x1, rtol=0, atol=1e-6)
+    np.testing.assert_allclose(t2[:, 4], t1[:, 4], rtol=0, atol=1e-9 * abs(t1[1, 4]))
 
 
 def test_new_time_step_when_the_stiffness_rises(tmp, by_minimize):
