@@ -231,3 +231,30 @@ def test_energy_decreases_monotonically_under_minimize(ring):
     rise = np.diff(pe)
     assert np.all(rise <= 1e-13 * np.abs(pe[:-1])), rise.max()
     assert pe[-1] < pe[0]
+
+
+#: a short strip (600 x 250 um, 112 cells) for the dynamics: the bending mode relaxes in
+#: thousands of steps (brownian: 7.8e3, viscous: 3.7e4), seconds
+SHORT_STRIP = dict(length=600.0, ftol=0.2, **INCREASE)
+
+
+@pytest.fixture(scope="module")
+def short_strip_min(tmp):
+    return _run(tmp, "strip", "short_min", **SHORT_STRIP)
+
+
+@pytest.mark.parametrize("integrator", ["brownian", "viscous"])
+def test_energy_decreases_monotonically_under_dynamics(tmp, short_strip_min, integrator):
+    """Both stages by over-damped dynamics (protocols/dynamics, its automatic time step): the
+    energy of the bending stage, every 100 steps, never rises, and the strip ends where
+    minimize puts it (curvature to 3 %: both stop at fmax <= 0.2 nN, on a soft mode;
+    measured 1.4 %)."""
+    res = _run(tmp, "strip", f"short_{integrator}", relax_by="dynamics",
+               integrator=integrator, trace=100, **SHORT_STRIP)
+    assert res.relax_by == "dynamics" and np.all(res.dt > 0)
+    pe = opening.energy_trace(res.out)["PotEng"]
+    assert len(pe) > 20
+    assert np.all(np.diff(pe) <= 1e-13 * np.abs(pe[:-1]))
+    assert pe[-1] < pe[0]
+    assert res.curvature_change < 0
+    assert res.curvature_change == pytest.approx(short_strip_min.curvature_change, rel=0.03)

@@ -106,9 +106,11 @@ def run(geometry: str = "ring", *, nprocs: int = 1,
 
 def summary(result: OpeningResult) -> str:
     """One line: the increases, the angles and curvatures of a run."""
+    unit = "steps" if result.relax_by == "dynamics" else "iterations"
     text = (f"outer layer +{result.increase_c:.3g} % kBT_c, +{result.increase_x:.3g} % kBT_x, "
             f"{result.cells} cells: curvature {result.reference.curvature:.4g} -> "
-            f"{result.final.curvature:.4g} 1/mm")
+            f"{result.final.curvature:.4g} 1/mm (relaxed by {result.relax_by}, "
+            f"{int(result.iterations.sum())} {unit})")
     if result.geometry == "ring":
         text += (f", opening angle {result.reference.opening_angle:.3f} -> "
                  f"{result.final.opening_angle:.3f} deg (opening {result.opening:+.3f} deg)")

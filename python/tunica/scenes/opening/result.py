@@ -58,7 +58,11 @@ class OpeningResult:
     reference, final : WallState
         The homogeneous wall and the wall with the stronger outer layer.
     iterations, seconds : (2,) arrays
-        Minimiser iterations and wall time of the two stages.
+        Minimiser iterations (dynamics: steps) and wall time [s] of the two stages.
+    relax_by : str
+        "minimize" or "dynamics".
+    dt : (2,) array
+        Time step of the two stages [us] (dynamics; 0 for minimize).
     cells : int
     n_layers : int
         Radial layers of the wall.
@@ -75,6 +79,8 @@ class OpeningResult:
     seconds: np.ndarray = field(default_factory=lambda: np.zeros(2))
     cells: int = 0
     n_layers: int = 0
+    relax_by: str = "minimize"
+    dt: np.ndarray = field(default_factory=lambda: np.zeros(2))
 
     @property
     def opening(self) -> float:
@@ -186,6 +192,14 @@ def _header_value(header: list[str], key: str) -> float:
     raise formats.FormatError(f"no '# {key}' line in the table header")
 
 
+def _header_word(header: list[str], key: str, default: str) -> str:
+    for line in header:
+        words = line.lstrip("#").split()
+        if len(words) >= 2 and words[0] == key:
+            return words[1]
+    return default
+
+
 def load_frame(path: str | os.PathLike) -> formats.DumpFrame:
     """The last snapshot of a scene dump, checked for the columns the measurements need."""
     frame = formats.read_dump(path)[-1]
@@ -220,17 +234,20 @@ def load(out: str | os.PathLike) -> OpeningResult:
                          increase_x=_header_value(table.header, "outer_increase_x"),
                          reference=ref, final=fin, iterations=table["iters"],
                          seconds=table["seconds"], cells=int(table["cells"][0]),
-                         n_layers=int(ref_frame["i_layer"].max()) + 1)
+                         n_layers=int(ref_frame["i_layer"].max()) + 1,
+                         relax_by=_header_word(table.header, "relax_by", "minimize"),
+                         dt=table["dt_us"] if "dt_us" in table.columns else np.zeros(2))
 
 
 def energy_trace(out: str | os.PathLike) -> dict[str, np.ndarray]:
     """The thermo lines of the final stage of a run with ``-var trace N`` (N > 0), from
     ``<out>.log`` between "opening: trace start" and "opening: trace end": {column name
-    (Step, PotEng, Fmax, ...): values}, the rows of every minimize call of the stage in order
-    (a retry's first row repeats the previous call's last)."""
+    (Step, PotEng, Fmax, ...): values}, the rows of every minimize call or dynamics run of the
+    stage in order (a retry's first row repeats the previous call's last). Tables of other
+    columns (the ``run 0`` of the dynamics time-step bound) are left out: only those with the
+    columns of the last table are kept."""
     path = Path(f"{out}.log")
-    rows: list[list[float]] = []
-    names: list[str] | None = None
+    tables: list[tuple[list[str], list[list[float]]]] = []
     inside = in_table = False
     for line in formats.open_text(path):
         if line.startswith("opening: trace start"):
@@ -240,16 +257,18 @@ def energy_trace(out: str | os.PathLike) -> dict[str, np.ndarray]:
         elif inside:
             words = line.split()
             if words[:1] == ["Step"]:
-                names, in_table = words, True
+                tables.append((words, []))
+                in_table = True
             elif line.startswith("Loop time"):
                 in_table = False
-            elif in_table and names and len(words) == len(names):
+            elif in_table and len(words) == len(tables[-1][0]):
                 try:
-                    rows.append([float(w) for w in words])
+                    tables[-1][1].append([float(w) for w in words])
                 except ValueError:
                     in_table = False
+    rows = [r for names, block in tables if tables and names == tables[-1][0] for r in block]
     if not rows:
         raise formats.FormatError(f"{path}: no thermo lines between 'opening: trace start' and "
                                   f"'opening: trace end' (run the deck with -var trace N > 0)")
     data = np.array(rows)
-    return {name: data[:, k] for k, name in enumerate(names)}
+    return {name: data[:, k] for k, name in enumerate(tables[-1][0])}
