@@ -150,21 +150,29 @@ minimize 0 1e-6 20000 200000
 """
 
 
-def dynamics_from_equilibrium(tmp: Path, **variables) -> dict[str, float]:
-    """Minimize the strip, then one stage of protocols/dynamics with `variables`; returns the
-    protocol's output variables."""
+def dynamics_stage(tmp: Path, equilibrate: bool = True, **variables):
+    """One stage of protocols/dynamics with `variables` on the strip (minimized first, or from
+    its generated lattice); returns the protocol's output variables and the initial and final
+    positions by atom ID [um]."""
     lmp = new_lmp()
     try:
-        lmp.commands_string(strip_deck(tmp / "data") + EQUILIBRATE)
+        lmp.commands_string(strip_deck(tmp / "data") + (EQUILIBRATE if equilibrate else ""))
+        x0 = by_id(lmp, "x").copy()
         for k, v in variables.items():
             lmp.command(f"variable {k} index {v}")
         for part in ("settings", "timestep", "run"):
             lmp.command(f"include {INPUTS}/protocols/dynamics/{part}.in")
         names = ("dyn_lambda", "dyn_dt_bound", "dyn_dt", "dyn_mass", "dyn_nsteps", "dyn_fmax",
                  "dyn_diverged", "dyn_conv")
-        return {k: lmp.extract_variable(k) for k in names}
+        return {k: lmp.extract_variable(k) for k in names}, x0, by_id(lmp, "x").copy()
     finally:
         lmp.close()
+
+
+def dynamics_from_equilibrium(tmp: Path, **variables) -> dict[str, float]:
+    """Minimize the strip, then one stage of protocols/dynamics with `variables`; returns the
+    protocol's output variables."""
+    return dynamics_stage(tmp, True, **variables)[0]
 
 
 @pytest.fixture(scope="module")
@@ -215,6 +223,25 @@ def test_bound_is_real(tmp, equilibrium, integrator):
     assert above["dyn_diverged"] == 1 and above["dyn_nsteps"] < STEPS
 
 
+def test_both_integrators_follow_the_overdamped_path(tmp):
+    """the relaxation of the generated lattice over 5 us (5 pair relaxation times) by either
+    integrator at its auto time step = the path of b dX/dt = F by Euler at dt = 0.002 us, to
+    1 % of the displacement (viscous: the inertia m / b = 0.04 us is negligible)"""
+    fixed = dict(dyn_ftol=0, dyn_thermo=0, dyn_require="no", dyn_recheck=0)
+    t_end = 5.0
+    _, x0, ref = dynamics_stage(tmp, False, integrator="brownian", dt=0.002,
+                                dyn_steps=int(t_end / 0.002), **fixed)
+    scale = np.linalg.norm(ref - x0)
+    assert np.abs(ref - x0).max() > 10.0   # um: the lattice moves
+    for integrator in ("brownian", "viscous"):
+        auto, _, _ = dynamics_stage(tmp, False, integrator=integrator, dyn_steps=1, **fixed)
+        steps = int(round(t_end / auto["dyn_dt"]))
+        out, _, x = dynamics_stage(tmp, False, integrator=integrator,
+                                   dt=repr(t_end / steps), dyn_steps=steps, **fixed)
+        assert out["dyn_nsteps"] == steps and out["dyn_diverged"] == 0
+        assert np.linalg.norm(x - ref) / scale < 1e-2, integrator
+
+
 def test_dt_above_bound_is_refused_or_warned(tmp):
     deck = tmp / "refuse.in"
     deck.write_text(strip_deck(tmp / "data") + "\n".join(
@@ -236,7 +263,7 @@ def relax(tmp: Path, name: str, **variables):
                   dyn_ftol=0.01, ftol=0.01)
     values.update(variables)
     runner.run_deck(SCENE, values, in_process=False, cwd=tmp, timeout=300)
-    table = np.loadtxt(f"{out}.dat", usecols=range(1, 9))
+    table = np.loadtxt(f"{out}.dat", usecols=range(1, 10))
     x = formats.read_dump(f"{out}.dump")[-1].positions
     return table, x
 
@@ -261,6 +288,18 @@ def test_dynamics_end_state_is_minimize_equilibrium(tmp, by_minimize, integrator
     pull, pull_m = table[1], table_m[1]
     assert pull[4] == pytest.approx(pull_m[4], rel=1e-5)   # pyy [kPa]
     assert pull[5] == pytest.approx(pull_m[5], rel=1e-5)   # grip force [nN]
+
+
+def test_new_time_step_when_the_stiffness_rises(tmp, by_minimize):
+    """dt auto at 0.8 x the bound of the generated lattice: relaxing it stiffens the strip
+    (lambda_G 33460 -> 42700 nN/um), the check every 100 steps takes a new time step, the stage
+    goes on to the same end state"""
+    table_m, x_m = by_minimize
+    table, x = relax(tmp, "recheck", integrator="brownian", dt_safety=0.8, dyn_recheck=100)
+    assert table[0, 8] >= 1                      # new time steps in the relax stage
+    assert np.all(table[:, 2] <= 0.01)
+    np.testing.assert_allclose(x, x_m, rtol=0, atol=POS_TOL)
+    assert table[1, 4] == pytest.approx(table_m[1, 4], rel=1e-5)
 
 
 @pytest.mark.parametrize("integrator", ["brownian", "viscous"])
