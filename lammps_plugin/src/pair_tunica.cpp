@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 using namespace LAMMPS_NS;
 using namespace Tunica;
@@ -31,6 +32,15 @@ PairTunica::PairTunica(LAMMPS *lmp) : Pair(lmp)
   any_aniso = 0;
   check_reference = 0;
   contacts = nullptr;
+  wcache = nullptr;
+  ncache = nullptr;
+  woffset = nullptr;
+  wcache_max = 0;
+  ncache_max = 0;
+  nh_cache = 0;
+  woffset_max = 0;
+  wcache_calls = -1;
+  wcache_inum = -1;
   // one contact state per instance, so that two tunica sub-styles of pair hybrid keep theirs
   contact_id = "TUNICA_CONTACTS_" + std::to_string(instance_me);
   // thermo access via compute pair: [1] pairs in contact, [2] pairs on a guard or
@@ -44,6 +54,9 @@ PairTunica::PairTunica(LAMMPS *lmp) : Pair(lmp)
 PairTunica::~PairTunica()
 {
   delete[] pvector;
+  memory->destroy(wcache);
+  memory->sfree(ncache);
+  memory->destroy(woffset);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -132,24 +145,171 @@ void PairTunica::check_references()
   }
 }
 
+// The per-pair constants of the neighbour list's entries (wcache, ncache), recomputed only
+// when the list was rebuilt. Between two builds the entries, the indices of their ghost atoms
+// and those atoms' radii and reference positions (communicated with the ghosts at the build)
+// do not change. The constants are computed with the expressions eval() would use, so that
+// forces and energies keep their bits.
+void PairTunica::update_cache()
+{
+  const int inum = list->inum;
+  if (neighbor->ncalls == wcache_calls && inum == wcache_inum) return;
+  const int *const ilist = list->ilist;
+  const int *const numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  if (inum + 1 > woffset_max) {
+    woffset_max = inum + 1;
+    memory->destroy(woffset);
+    memory->create(woffset, woffset_max, "pair:woffset");
+  }
+  bigint total = 0;
+  for (int ii = 0; ii < inum; ii++) {
+    if (total > MAXSMALLINT)
+      error->one(FLERR, "pair tunica: too many neighbour-list entries on one rank for the "
+                        "per-pair cache ({})", total);
+    woffset[ii] = (int) total;
+    total += numneigh[ilist[ii]];
+  }
+  woffset[inum] = (int) total;
+  if (any_aniso && total > wcache_max) {
+    wcache_max = total + total / 8;
+    memory->destroy(wcache);
+    memory->create(wcache, wcache_max, "pair:wcache");
+  }
+  if (nh_cache && total > ncache_max) {
+    ncache_max = total + total / 8;
+    memory->sfree(ncache);
+    ncache = (TunicaLaws::NeohookeanConst *) memory->smalloc(
+        sizeof(TunicaLaws::NeohookeanConst) * ncache_max, "pair:ncache");
+  }
+  double **xref = any_aniso ? atom->darray[xref_index] : nullptr;
+  const int *const type = atom->type;
+  const double *const radius = atom->radius;
+  const int np = nparam();
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int *const jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    double *const w = any_aniso ? wcache + woffset[ii] : nullptr;
+    TunicaLaws::NeohookeanConst *const n = nh_cache ? ncache + woffset[ii] : nullptr;
+    const Coeff *const ci = coeffs[type[i]];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const Coeff &c = ci[type[j]];
+      const double wcirc = (any_aniso && c.aniso) ? frame.weight(xref[i], xref[j]) : 0.0;
+      if (any_aniso) w[jj] = wcirc;
+      if (nh_cache) {
+        Params q;
+        interpolate(c, np, wcirc, q);
+        const PairGeometry g(0.0, radius[i], radius[j]);
+        n[jj] = TunicaLaws::neohookean_const(g.rt, q.p[0]);
+      }
+    }
+  }
+  wcache_calls = neighbor->ncalls;
+  wcache_inum = inum;
+}
+
+void PairTunica::DeferredEnergy::clear()
+{
+  pref.clear();
+  t.clear();
+  halves.clear();
+  for (auto &c : by_class) c.clear();
+}
+
+inline void PairTunica::DeferredEnergy::push(double p, double tt, int h)
+{
+  if (tt >= 0.0) by_class[TunicaLaws::neohookean_g_class(tt)].push_back((int) pref.size());
+  pref.push_back(p);
+  t.push_back(tt);
+  halves.push_back((unsigned char) h);
+}
+
+namespace {
+typedef double v4d __attribute__((vector_size(32)));
+// g of the pairs idx[0..n) whose t all need NT terms; compiled twice, for the baseline x86-64
+// instruction set and for AVX (chosen at run time): IEEE multiplications and additions in the
+// same order either way (no fused multiply-add), so the same bits
+template <int NT> inline void series_batch_body(const std::vector<int> &idx, const double *t,
+                                                double *g)
+{
+  const int n = (int) idx.size();
+  int k = 0;
+  for (; k + 4 <= n; k += 4) {
+    const v4d tv = {t[idx[k]], t[idx[k + 1]], t[idx[k + 2]], t[idx[k + 3]]};
+    const v4d gv = TunicaLaws::neohookean_g_series<NT>(tv);
+    for (int l = 0; l < 4; l++) g[idx[k + l]] = gv[l];
+  }
+  for (; k < n; k++) g[idx[k]] = TunicaLaws::neohookean_g_series<NT>(t[idx[k]]);
+}
+template <int NT> void series_batch_base(const std::vector<int> &idx, const double *t, double *g)
+{
+  series_batch_body<NT>(idx, t, g);
+}
+#if defined(__GNUC__) && defined(__x86_64__)
+template <int NT>
+__attribute__((target("avx"))) void series_batch_avx(const std::vector<int> &idx,
+                                                       const double *t, double *g)
+{
+  series_batch_body<NT>(idx, t, g);
+}
+const bool HAVE_AVX = __builtin_cpu_supports("avx");
+#endif
+template <int NT> void series_batch(const std::vector<int> &idx, const double *t, double *g)
+{
+#if defined(__GNUC__) && defined(__x86_64__)
+  if (HAVE_AVX) return series_batch_avx<NT>(idx, t, g);
+#endif
+  series_batch_base<NT>(idx, t, g);
+}
+}    // namespace
+
+double PairTunica::DeferredEnergy::add_to(double esum)
+{
+  const int n = (int) pref.size();
+  g.resize(n);
+  using TunicaLaws::NEOHOOKEAN_NTERMS;
+  series_batch<NEOHOOKEAN_NTERMS[0]>(by_class[0], t.data(), g.data());
+  series_batch<NEOHOOKEAN_NTERMS[1]>(by_class[1], t.data(), g.data());
+  series_batch<NEOHOOKEAN_NTERMS[2]>(by_class[2], t.data(), g.data());
+  for (const int k : by_class[3]) g[k] = TunicaLaws::neohookean_g_closed(t[k]);
+  // as neohookean<true>() puts the parts together, and as the loop of eval() would add them
+  for (int k = 0; k < n; k++) {
+    const double u = (t[k] >= 0.0) ? pref[k] * g[k] : pref[k];
+    if (halves[k] == 0) {
+      esum += u;
+    } else {
+      esum += 0.5 * u;
+      if (halves[k] == 2) esum += 0.5 * u;
+    }
+  }
+  return esum;
+}
+
 void PairTunica::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   if (check_reference) check_references();
+  if (any_aniso || nh_cache) update_cache();
   with_model(model, [this](auto m) { dispatch_eval<decltype(m)>(); });
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
 template <class MODEL> void PairTunica::dispatch_eval()
 {
-  const int evmode = evflag ? (eflag_either ? 2 : 1) : 0;
+  // global energy alone (minimize, thermo pe) is summed in the loop; per-atom energy or any
+  // virial but the F.r one (vflag_fdotr, after the loop) go through ev_tally
+  int evmode = evflag ? (eflag_either ? 2 : 1) : 0;
+  if (evmode == 2 && eflag_global && !eflag_atom && !vflag_either) evmode = 3;
   // a model with a contact state takes no dynamic wlc (init_style refuses it)
   const bool wlc = !MODEL::history && wlc_dynamic;
   auto run = [&](auto aniso, auto w) {
     constexpr bool A = decltype(aniso)::value, W = decltype(w)::value;
     if (evmode == 0) eval<MODEL, A, W, 0>();
     else if (evmode == 1) eval<MODEL, A, W, 1>();
-    else eval<MODEL, A, W, 2>();
+    else if (evmode == 2) eval<MODEL, A, W, 2>();
+    else eval<MODEL, A, W, 3>();
   };
   using T = std::true_type;
   using F = std::false_type;
@@ -168,7 +328,6 @@ template <class MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
   double **f = atom->f;
   const double *const radius = atom->radius;
   const int *const type = atom->type;
-  double **xref = ANISO ? atom->darray[xref_index] : nullptr;
   const int nlocal = atom->nlocal;
   const int np = nparam();
   // a history model uses a newton-off list: both ranks of a pair that spans them evaluate it
@@ -187,6 +346,14 @@ template <class MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
 
   int ncontact_local = 0, nbeyond_local = 0;    // pairs with j owned, or counted once (newton)
   int ncontact_ghost = 0, nbeyond_ghost = 0;    // pairs with a ghost j under newton off
+  constexpr bool ENERGY = EVMODE >= 2;
+  // EVMODE 3: the energy, added in the order and with the halves ev_tally would add it (so the
+  // sum is the same to the last bit); for the exact neo-Hookean model after the loop (deferred)
+  double esum = eng_vdwl;
+  // the exact neo-Hookean model without wlc takes its per-pair constants from ncache
+  constexpr bool NHC = !WLC && std::is_same<MODEL, NeoHookean>::value;
+  constexpr bool DEFER = NHC && EVMODE == 3;
+  if (DEFER) deferred.clear();
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -196,6 +363,8 @@ template <class MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
     const int *const jlist = firstneigh[i];
     const int jnum = numneigh[i];
     double fxtmp = 0.0, fytmp = 0.0, fztmp = 0.0;
+    const double *const wi = (ANISO && !NHC) ? wcache + woffset[ii] : nullptr;
+    const TunicaLaws::NeohookeanConst *const ni = NHC ? ncache + woffset[ii] : nullptr;
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
@@ -212,22 +381,39 @@ template <class MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
         if (rsq >= range * range) continue;
       }
       const double r = std::sqrt(rsq);
-      const double wcirc = (ANISO && c.aniso) ? frame.weight(xref[i], xref[j]) : 0.0;
-      const PairGeometry g(r, radi, radj);
-      Params q;
-      interpolate(c, np, wcirc, q);
       const bool once = newton_pair || j < nlocal;
-      if constexpr (HISTORY) {
-        const bool was = first ? MODEL::starts_in_contact(g) : state->in_contact(i, tag[j]);
-        const bool contact = MODEL::in_contact(g, q, was);
-        if (was && !contact) nbroken_now += once ? 1.0 : 0.5;
-        if (!contact) continue;
-        state->mark(i, tag[j]);
-        if (j < nlocal) state->mark(j, tag[i]);
+      double evdwl = 0.0, fmag = 0.0;
+      if constexpr (NHC) {
+        // pair_force() of this model, with the constants of the pair from the cache; in
+        // EVMODE 3 the energy is left for DeferredEnergy::add_to()
+        const double d = (radi + radj) - r;    // as PairGeometry
+        if (d > 0.0) {                         // NeoHookean::in_contact
+          const TunicaLaws::NeohookeanSplit fe =
+              TunicaLaws::neohookean_split<ENERGY>(d, ni[jj], laws.tguard);
+          fmag = fe.f;
+          ++(once ? ncontact_local : ncontact_ghost);
+          if (fe.beyond) ++(once ? nbeyond_local : nbeyond_ghost);
+          if constexpr (DEFER)
+            deferred.push(fe.pref, fe.t, newton_pair ? 0 : (j < nlocal) ? 2 : 1);
+          else if constexpr (ENERGY)    // as TunicaLaws::neohookean()
+            evdwl = (fe.t >= 0.0) ? fe.pref * TunicaLaws::neohookean_g(fe.t) : fe.pref;
+        }
+      } else {
+        const double wcirc = ANISO ? wi[jj] : 0.0;
+        const PairGeometry g(r, radi, radj);
+        Params q;
+        interpolate(c, np, wcirc, q);
+        if constexpr (HISTORY) {
+          const bool was = first ? MODEL::starts_in_contact(g) : state->in_contact(i, tag[j]);
+          const bool contact = MODEL::in_contact(g, q, was);
+          if (was && !contact) nbroken_now += once ? 1.0 : 0.5;
+          if (!contact) continue;
+          state->mark(i, tag[j]);
+          if (j < nlocal) state->mark(j, tag[i]);
+        }
+        fmag = pair_force<MODEL, WLC, ENERGY>(g, q, evdwl, once ? ncontact_local : ncontact_ghost,
+                                              once ? nbeyond_local : nbeyond_ghost);
       }
-      double evdwl;
-      const double fmag = pair_force<MODEL, WLC, EVMODE == 2>(
-          g, q, evdwl, once ? ncontact_local : ncontact_ghost, once ? nbeyond_local : nbeyond_ghost);
       // coincident centres have no direction: no force rather than inf * 0
       const double fpair = (r > 0.0) ? fmag / r : 0.0;
 
@@ -239,12 +425,25 @@ template <class MODEL, bool ANISO, bool WLC, int EVMODE> void PairTunica::eval()
         f[j][1] -= dely * fpair;
         f[j][2] -= delz * fpair;
       }
-      if (EVMODE) ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, delx, dely, delz);
+      if constexpr (DEFER) {
+        // added after the loop
+      } else if constexpr (EVMODE == 3) {
+        if (newton_pair) {
+          esum += evdwl;
+        } else {
+          esum += 0.5 * evdwl;    // i is local
+          if (j < nlocal) esum += 0.5 * evdwl;
+        }
+      } else if constexpr (EVMODE != 0) {
+        ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, delx, dely, delz);
+      }
     }
     f[i][0] += fxtmp;
     f[i][1] += fytmp;
     f[i][2] += fztmp;
   }
+  if (DEFER) esum = deferred.add_to(esum);
+  if (EVMODE == 3) eng_vdwl = esum;
   if (HISTORY) state->end_update(nbroken_now);
   pvector[0] = ncontact_local + 0.5 * ncontact_ghost;
   pvector[1] = nbeyond_local + 0.5 * nbeyond_ghost;
@@ -303,6 +502,7 @@ void PairTunica::settings(int narg, char **arg)
   }
   model = newmodel;
   wlc_dynamic = newwlc;
+  wcache_calls = -1;    // the frame may have changed
   no_virial_fdotr_compute = 0;    // set again by init_style for a history model
   // a redefined history style starts from the geometric contact rule again
   if (info().history) {
@@ -380,6 +580,7 @@ void PairTunica::coeff(int narg, char **arg)
       count++;
     }
   if (count == 0) error->all(FLERR, "pair_coeff {} {}: no atom type pairs selected", arg[0], arg[1]);
+  wcache_calls = -1;    // which type pairs are anisotropic may have changed
 }
 
 /* ---------------------------------------------------------------------- */
@@ -426,6 +627,8 @@ void PairTunica::init_style()
     Tunica::check_references_in_box(lmp, frame, xref_index, "pair tunica");
   }
   check_reference = any_aniso;
+  wcache_calls = -1;    // new run: weights from the list of its setup (the reference may be new)
+  nh_cache = (model == find_model("neohookean") && !wlc_dynamic) ? 1 : 0;
 
   if (info().history) {
     if (!atom->tag_enable)
@@ -636,5 +839,8 @@ void *PairTunica::extract(const char *str, int &dim)
 double PairTunica::memory_usage()
 {
   const double n = atom->ntypes + 1;
-  return Pair::memory_usage() + n * n * (sizeof(Coeff) + sizeof(int) + sizeof(double));
+  return Pair::memory_usage() + n * n * (sizeof(Coeff) + sizeof(int) + sizeof(double)) +
+      (double) wcache_max * sizeof(double) + (double) woffset_max * sizeof(int) +
+      (double) ncache_max * sizeof(TunicaLaws::NeohookeanConst) +
+      (double) deferred.pref.capacity() * (3 * sizeof(double) + 2 * sizeof(int));
 }
