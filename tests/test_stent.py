@@ -23,7 +23,7 @@ SHORT = dict(inner_radius=200, thickness=140, length=520, rings=2, crowns=3, rin
              link_length=80, links=2, strut_width=90)
 #: the tolerances of the short runs: dynamics to a largest force component of 0.5 nN (time
 #: step 0.9 x the Gershgorin bound), the minimize check and the minimize drive to 0.05 nN
-TOL = dict(ftol=0.05, dyn_ftol=0.5, dt_safety=0.9)
+TOL = dict(ftol=0.05, dyn_ftol=0.5, check_ftol=0.05, dt_safety=0.9)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -310,6 +310,8 @@ def test_bad_pattern_is_an_error(tmp_path):
         _run(tmp_path, "bad", strut_width=400)
     with pytest.raises(ValueError, match="stage1"):
         _run(tmp_path, "bad2", stage1=1.5)
+    with pytest.raises(runner.LammpsError, match="check_ftol = 0.5 nN must be below"):
+        _run(tmp_path, "bad3", check_ftol=0.5)
 
 
 def test_report_numbers_and_figures(short_run, tmp_path):

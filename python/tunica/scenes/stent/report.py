@@ -3,10 +3,11 @@
 Command line (``tunica-stent report OUT [--figures DIR]``), OUT the run's output prefix:
 
 - ``<figures>/stent_struts.png``: the relaxed tube, the cells under the struts in red
-  (paper Fig. 10a), and the strut pattern on the unrolled inner surface;
+  (paper Fig. 10a; the far half seen from the lumen), and the strut pattern on the unrolled
+  inner surface;
 - ``<figures>/stent_hoop.png``: the per-cell circumferential stress sigma_theta_theta at the
   ends of stage 1 (5 %) and stage 2 (10 %) (paper Fig. 10b,c), on the deformed tube (the
-  lower half, seen from above into the lumen) and unrolled (inner layer);
+  far half, seen from the lumen) and unrolled (inner layer);
 - ``<figures>/stent_profiles.png``: along the axis, the mean radial displacement of the inner
   layer and of the whole wall, and the mean and largest circumferential stress per bin;
 - the numbers (:func:`summary`) printed as text.
@@ -148,10 +149,11 @@ def _unrolled_panel(ax, res: StentResult, st: StageState, values, **scatter):
 
 
 def _tube3d(fig, spec, st: StageState, pos: np.ndarray, values, **scatter):
-    """The front half (y < 0 in the relaxed tube) of the tube seen from the side, slightly
-    from above: the outer surface, the axis horizontal."""
+    """The far half (y > 0 in the relaxed tube) seen from the side (from -y, slightly from
+    above), the axis horizontal: the inner surface, where the struts push, faces the viewer
+    (the near half is left out)."""
     ax = fig.add_subplot(spec, projection="3d")
-    half = st.relaxed[:, 1] < 0
+    half = st.relaxed[:, 1] > 0
     p = pos[half]
     v = values[half] if scatter.get("cmap") else np.asarray(values)[half]
     order = np.argsort(-p[:, 1])  # far cells first
@@ -170,15 +172,15 @@ def _tube3d(fig, spec, st: StageState, pos: np.ndarray, values, **scatter):
 
 
 def plot_struts(res: StentResult, path: str | Path) -> Path:
-    """Fig. 10a: the relaxed tube with the strut cells in red (the outer surface's front
-    half, and the inner layer unrolled)."""
+    """Fig. 10a: the relaxed tube with the strut cells in red (the far half seen from the
+    lumen, and the inner layer unrolled)."""
     plt = _plt()
     st = res.stages[0]
     fig = plt.figure(figsize=(12, 4))
     gs = fig.add_gridspec(1, 2, width_ratios=[1, 2])
     colors = np.where(st.strut, "tab:red", "0.8")
     ax, _ = _tube3d(fig, gs[0, 0], st, st.position, colors)
-    ax.set_title("relaxed tube, front half (struts inside, red)", fontsize=9)
+    ax.set_title("relaxed tube, far half seen from the lumen", fontsize=9)
     ax2 = fig.add_subplot(gs[0, 1])
     _unrolled_panel(ax2, res, st, colors[st.layer == 0])
     ax2.set_title(f"inner layer unrolled: {int(st.strut.sum())} cells under the struts (red)",
@@ -192,7 +194,7 @@ def plot_struts(res: StentResult, path: str | Path) -> Path:
 
 def plot_hoop(res: StentResult, path: str | Path, stages=(1, 2)) -> Path:
     """Fig. 10b,c: per-cell circumferential stress at the end of each stage: the deformed
-    tube (front half, outer surface) and the inner layer unrolled, one colour scale for all
+    tube (far half seen from the lumen) and the inner layer unrolled, one colour scale for all
     panels (0.2 and 99.8 percentiles of the cells)."""
     plt = _plt()
     stages = [k for k in stages if k in res.stages]
