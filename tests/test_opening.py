@@ -258,3 +258,15 @@ def test_energy_decreases_monotonically_under_dynamics(tmp, short_strip_min, int
     assert pe[-1] < pe[0]
     assert res.curvature_change < 0
     assert res.curvature_change == pytest.approx(short_strip_min.curvature_change, rel=0.03)
+
+
+def test_pictures_and_command_line(tmp, strip, capsys):
+    """python -m tunica.scenes.opening prints the run and draws it (Fig. 9 style)."""
+    from tunica.scenes.opening.__main__ import main
+
+    png = tmp / "strip.png"
+    assert main([str(strip.out), "--figure", str(png)]) == 0
+    assert png.stat().st_size > 10_000
+    text = capsys.readouterr().out
+    assert "strip" in text and "curvature" in text and "relaxed by minimize" in text
+    assert main([str(tmp / "missing")]) == 2

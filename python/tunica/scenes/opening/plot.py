@@ -9,7 +9,7 @@ from typing import Sequence
 import numpy as np
 
 from ... import formats
-from .result import OpeningResult, load_frame
+from .result import OpeningResult, arc_coordinate, load_frame
 
 
 def cell_stress(frame: formats.DumpFrame, geometry: str) -> np.ndarray:
@@ -30,11 +30,14 @@ def cell_stress(frame: formats.DumpFrame, geometry: str) -> np.ndarray:
 
 def plot_state(frame: formats.DumpFrame, geometry: str, ax=None, colour: str = "stress",
                limit: float | None = None, title: str = "",
-               outline: formats.DumpFrame | None = None):
+               outline: formats.DumpFrame | None = None, magnify: float = 1.0):
     """One state of a scene in its plane of bending (y-z for a ring, x-z for a strip), each
     cell a disc of its diameter coloured by :func:`cell_stress` (``colour="stress"``, symmetric
     scale up to `limit` kPa) or by its layer; `outline`: another state drawn as grey circles
-    underneath (the reference, to see the change)."""
+    underneath (the reference, to see the change), and with it `magnify`: the cells drawn at
+    outline + magnify x (displacement from the outline less that of the wall's middle, the
+    cells within 5 % of its length of the middle: the free wall's drift removed), both dumps
+    sorted by id as the decks write them."""
     from ...plotting import _axes
 
     from matplotlib.collections import EllipseCollection
@@ -42,6 +45,12 @@ def plot_state(frame: formats.DumpFrame, geometry: str, ax=None, colour: str = "
     ax = _axes(ax)
     a, b = (1, 2) if geometry == "ring" else (0, 2)
     p = frame.positions
+    if outline is not None and magnify != 1.0:
+        ref = np.column_stack([frame[f"d2_xref[{k}]"] for k in (1, 2, 3)])
+        s = arc_coordinate(ref, geometry)
+        middle = np.abs(s - 0.5 * (s.min() + s.max())) <= 0.05 * (s.max() - s.min())
+        disp = p - outline.positions
+        p = outline.positions + magnify * (disp - disp[middle].mean(axis=0))
     order = np.argsort(p[:, 3 - a - b])  # the nearest cells drawn last
     d = 2.0 * frame["radius"][order]
     if colour == "layer":
@@ -72,9 +81,14 @@ def plot_state(frame: formats.DumpFrame, geometry: str, ax=None, colour: str = "
     return ax
 
 
-def state_figure(result: OpeningResult, path: str | Path, colour: str = "stress") -> Path:
+def state_figure(result: OpeningResult, path: str | Path, colour: str = "stress",
+                 magnify: float | None = None) -> Path:
     """Before (the homogeneous wall) and after (the stronger outer layer), side by side, with
-    the measured angles and curvatures in the titles; written to `path`."""
+    the measured angles and curvatures in the titles; written to `path`. `magnify`: the
+    displacement from the reference state enlarged in the second picture (default 5 for a
+    ring, 20 for a strip, whose bending is a few um over mm; said in its title)."""
+    if magnify is None:
+        magnify = 5.0 if result.geometry == "ring" else 20.0
     import matplotlib
 
     matplotlib.use("Agg", force=False)
@@ -94,8 +108,11 @@ def state_figure(result: OpeningResult, path: str | Path, colour: str = "stress"
         text = f"{name}: curvature {state.curvature:.3g} 1/mm"
         if result.geometry == "ring":
             text += f", opening angle {state.opening_angle:.2f} deg"
+        final = frame is frames[1]
+        if final and magnify != 1.0:
+            text += f"\n(displacement from the reference x {magnify:g}; grey: the reference)"
         plot_state(frame, result.geometry, ax=ax, colour=colour, limit=lim, title=text,
-                   outline=frames[0] if frame is frames[1] else None)
+                   outline=frames[0] if final else None, magnify=magnify if final else 1.0)
     fig.suptitle(f"{result.geometry}: outer layer kBT_c +{result.increase_c:.3g} %, kBT_x "
                  f"+{result.increase_x:.3g} % (paper section 4.3, Fig. 9)", fontsize=9)
     path = Path(path)
