@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from support import INPUTS, SMALL, T3_PAIR_COEFF, run_stretch_python, setup_cells
+from support import INPUTS, SMALL, T3_PAIR_COEFF, run_lammps, run_stretch_python, setup_cells
 from tunica import formats, lattice, runner, trajectory
 from tunica.scenes import stretch
 from tunica.scenes.stretch import report
@@ -368,3 +368,17 @@ def test_runner_error_carries_the_error_line_and_log(tmp_path):
     err = info.value
     assert err.error.startswith("ERROR: model = nosuch")
     assert err.log == tmp_path / "e.log"
+
+
+def test_output_without_watch_ends_cleanly(tmp_path):
+    """A deck that takes an output prefix but never calls tunica watch: the process still
+    ends cleanly (its LAMMPS instance is gone when the exit handler runs), on a normal end and
+    after an ERROR, and the lock is released."""
+    body = ("units micro\nregion b block 0 10 0 10 0 10\ncreate_box 1 b\n"
+            "tunica output {out}\nprint \"# status finished\" append {out}.dat screen no\n")
+    run_lammps(tmp_path, "ok", body.format(out="ok"))     # raises if the process crashed
+    assert not (tmp_path / "ok.lock").exists()
+    with pytest.raises(runner.LammpsError, match="no_such_command"):
+        run_lammps(tmp_path, "bad", body.format(out="bad") + "no_such_command\n")
+    assert not (tmp_path / "bad.lock").exists()
+    assert (tmp_path / "bad.dat").read_text().splitlines()[-1].startswith("# status")

@@ -3,6 +3,7 @@
 #include "comm.h"
 #include "error.h"
 #include "lammps.h"
+#include "modify.h"
 #include "platform.h"
 #include "timer.h"
 #include "utils.h"
@@ -35,6 +36,9 @@ std::atomic<int> stop_flag{0};
 struct Guard {
   std::string prefix;
   bool own_lock = false;
+  // fix TUNICA_RUN exists (tunica watch): its destructor ends the guard with the instance, so a
+  // guard still here at exit belongs to a live instance; without it the instance may be gone
+  bool watched = false;
 };
 std::mutex guards_mutex;
 std::map<LAMMPS *, Guard> guards;
@@ -109,7 +113,7 @@ void finish_all_at_exit()
   std::lock_guard<std::mutex> lock(guards_mutex);
   for (auto &kv : guards) {
     if (!kv.second.own_lock) continue;
-    std::string msg = kv.first->error->get_last_error();
+    std::string msg = kv.second.watched ? kv.first->error->get_last_error() : std::string();
     if (msg.empty()) msg = last_error_in(kv.second.prefix + ".log");
     if (msg.empty()) msg = "the run stopped with an ERROR (see its output)";
     append_error_status(kv.second.prefix + ".dat", msg);
@@ -213,8 +217,16 @@ void acquire_output(LAMMPS *lmp, const std::string &prefix)
   Guard &g = guards[lmp];
   g.prefix = prefix;
   g.own_lock = own;
+  g.watched = lmp->modify->get_fix_by_id("TUNICA_RUN") != nullptr;
   static bool registered = false;
   if (!registered) registered = (std::atexit(finish_all_at_exit) == 0);
+}
+
+void watch_output(LAMMPS *lmp)
+{
+  std::lock_guard<std::mutex> lock(guards_mutex);
+  auto it = guards.find(lmp);
+  if (it != guards.end()) it->second.watched = true;
 }
 
 void finish_output(LAMMPS *lmp, const std::string &error)
@@ -248,6 +260,7 @@ FixTunicaRun::FixTunicaRun(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), interrupted(0)
 {
   if (narg != 3) error->all(FLERR, "fix TUNICA/RUN is internal: use tunica watch");
+  Tunica::watch_output(lmp);
 }
 
 // the deck is over (or cleared): the run's output lock goes, with a status line after an ERROR

@@ -47,6 +47,8 @@ int stop_requested_anywhere(LAMMPS_NS::LAMMPS *lmp);
 void install_signal_handlers();
 // lock PREFIX for the run of `lmp` (rank 0; stops with an ERROR when another process holds it)
 void acquire_output(LAMMPS_NS::LAMMPS *lmp, const std::string &prefix);
+// fix TUNICA_RUN of `lmp` exists: it will end the output guard when the instance goes
+void watch_output(LAMMPS_NS::LAMMPS *lmp);
 // end the run of `lmp`: append "# status error: <error>" to PREFIX.dat if `error` is not empty
 // and the table has no status line, and release the lock
 void finish_output(LAMMPS_NS::LAMMPS *lmp, const std::string &error);
