@@ -24,7 +24,23 @@ import numpy as np
 
 from .result import StentResult, StageState, load
 
+DPI = 100  # the figures go to doc/figures: 100 dpi keeps them below ~600 kB
 STAGE_LABEL = {0: "relaxed", 1: "stage 1", 2: "stage 2"}
+
+
+def _save(fig, path: str | Path) -> Path:
+    """Save `fig` as a PNG of at most 256 colours (the scatter plots of ~10^4 cells are
+    several times larger in full colour)."""
+    import io
+
+    from PIL import Image
+
+    path = Path(path)
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=DPI)
+    buf.seek(0)
+    Image.open(buf).convert("RGB").quantize(256).save(path, optimize=True)
+    return path
 
 
 def _plt():
@@ -186,8 +202,7 @@ def plot_struts(res: StentResult, path: str | Path) -> Path:
     ax2.set_title(f"inner layer unrolled: {int(st.strut.sum())} cells under the struts (red)",
                   fontsize=9)
     fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path, dpi=130)
+    path = _save(fig, path)
     plt.close(fig)
     return path
 
@@ -217,8 +232,7 @@ def plot_hoop(res: StentResult, path: str | Path, stages=(1, 2)) -> Path:
         fig.colorbar(sc, cax=fig.add_subplot(gs[row, 2]),
                      label=r"$\sigma_{\theta\theta}$ [kPa]")
     fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path, dpi=130)
+    path = _save(fig, path)
     plt.close(fig)
     return path
 
@@ -246,8 +260,7 @@ def plot_profiles(res: StentResult, path: str | Path, stages=(1, 2)) -> Path:
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
     fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path, dpi=130)
+    path = _save(fig, path)
     plt.close(fig)
     return path
 
