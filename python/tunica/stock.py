@@ -40,3 +40,15 @@ def wlc_bond_energy(kbt: float, lmax: float, r0: float) -> str:
     which passes r - r0 as r; with its default auto_offset the energy is zero at x = r0 (bond
     tunica/wlc puts its zero at x = Ri + Rj: use r0 = Ri + Rj)."""
     return f"{kbt!r}*z^2*(3-2*z)/(1-z); z=(r+{r0!r})/{lmax!r}"
+
+
+def neohookean_taylor_bond_energy(c: float, ri: float, rj: float, r0: float) -> str:
+    """The Taylor neo-Hookean Hertz repulsion of a bonded pair of radii `ri`, `rj`, for
+    bond_style lepton (which passes x - r0 as r): zero while the cells do not overlap. Written
+    with powers of Rt d instead of a = sqrt(Rt d), whose derivative is infinite at d = 0: the
+    bonds are mostly stretched (d = 0), where Lepton's derivative of a^5 would be 0 x inf."""
+    rt = ri * rj / (ri + rj)
+    s = f"{rt!r}*d"
+    return (f"16*{c!r}/{rt!r}^2*(({s})^2.5/5+(2/9)*({s})^3/(pi*{rt!r})"
+            f"+(64/189)*({s})^3.5/(pi*{rt!r})^2+(40/81)*({s})^4/(pi*{rt!r})^3); {PI}; "
+            f"d=max({ri + rj!r}-(r+{r0!r}),0)")
