@@ -25,13 +25,13 @@ Usage::
     python analysis/bench_stock.py [--workdir results/bench_stock] [--out results/bench_stock.json]
         [--dlambda 0.02] [--stock-ftol 50] [--ref-ftol 0.05] [--stock-ref-ftol 0.5]
         [--length 7210 --width 2810 --thickness 320 --radius 36] [--nprocs 1]
+    python analysis/bench_stock.py --report results/bench_stock.json    # print it again
 """
 
 from __future__ import annotations
 
 import argparse
 import json
-import math
 import os
 import re
 import resource
@@ -194,7 +194,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--main-var", action="append", default=[], metavar="NAME=VALUE",
                    help="extra -var of the main job (and of its reference), repeatable")
     p.add_argument("--nprocs", type=int, default=1)
+    p.add_argument("--report", type=Path, default=None,
+                   help="print the ratios and errors of an earlier --out file (no runs)")
     a = p.parse_args(argv)
+    if a.report is not None:
+        report(json.loads(a.report.read_text()))
+        return 0
 
     wd = a.workdir.resolve()
     wd.mkdir(parents=True, exist_ok=True)
@@ -246,24 +251,6 @@ def main(argv: list[str] | None = None) -> int:
     if a.stock_ref_ftol is not None:
         _, c_sref = stock_job("stock_reference", lam_max, a.stock_ref_ftol)
 
-    rows = {}
-    for name, lam in (("1.2", 1.2), ("last", lam_max)):
-        im, is_ = at_stretch(c_main, lam), at_stretch(c_stock, lam)
-        if im is None or is_ is None:
-            rows[name] = None
-            continue
-        rows[name] = dict(
-            lam=lam, wall_main_s=float(c_main["wall"][im]), wall_stock_s=float(c_stock["wall"][is_]),
-            wall_ratio=float(c_stock["wall"][is_] / c_main["wall"][im]),
-            evals_main=int(c_main["evals"][im]), evals_stock=int(c_stock["evals"][is_]),
-            evals_ratio=float(c_stock["evals"][is_] / c_main["evals"][im]))
-    errors = {}
-    for lam in (1.1, 1.2, lam_max):
-        e = dict(main=force_error(c_main, c_ref, lam), stock=force_error(c_stock, c_ref, lam))
-        if c_sref is not None:
-            e["stock_vs_stock_reference"] = force_error(c_stock, c_sref, lam)
-            e["stock_reference"] = force_error(c_sref, c_ref, lam)
-        errors[f"{lam:.4g}"] = e
     res = dict(
         sample=dict(length=a.length, width=a.width, thickness=a.thickness, radius=a.radius,
                     cells=len(df.ids), bonds=len(df.bonds)),
@@ -271,40 +258,88 @@ def main(argv: list[str] | None = None) -> int:
         stock=dict(ftol_2norm_nN=a.stock_ftol, **sinfo), ref_ftol_nN=a.ref_ftol,
         stock_ref_ftol_nN=a.stock_ref_ftol, main_vars=a.main_var,
         runs=dict(main=t_main, stock=t_stock, reference=t_ref),
-        cpu_ratio=t_stock["cpu_s"] / t_main["cpu_s"], to=rows, force_errors=errors,
         load_average=[load0, load1],
         curves={k: {kk: np.asarray(vv).tolist() for kk, vv in c.items() if kk != "status"}
                 for k, c in dict(main=c_main, stock=c_stock, reference=c_ref,
                                  stock_reference=c_sref).items() if c is not None})
+    res = report(res)
     a.out.parent.mkdir(parents=True, exist_ok=True)
     a.out.write_text(json.dumps(res, indent=1))
+    print(f"wrote {a.out}")
+    return 0
 
+
+def report(res: dict) -> dict:
+    """Ratios and errors from the runs and curves of `res` (what main() measured, or a
+    --report file); print them and return `res` with them added."""
+    cv = {k: {kk: np.asarray(vv) for kk, vv in c.items()} for k, c in res["curves"].items()}
+    c_main, c_stock, c_ref = cv["main"], cv["stock"], cv["reference"]
+    c_sref = cv.get("stock_reference")
+    t_main, t_stock = res["runs"]["main"], res["runs"]["stock"]
+    lam_max = res["lam_max"]
+    # whole runs (relaxation included) and the stretch alone (from the relaxed, gripped sample
+    # at k = 0: both runs then start from an equilibrium of their model)
+    rows = {}
+    for name, lam, start in (("1.2", 1.2, False), ("last", lam_max, False),
+                             ("stretch 1.2", 1.2, True), ("stretch last", lam_max, True)):
+        im, is_ = at_stretch(c_main, lam), at_stretch(c_stock, lam)
+        if im is None or is_ is None:
+            rows[name] = None
+            continue
+
+        def since(c: dict, key: str, i: int) -> float:
+            return float(c[key][i] - (c[key][0] if start else 0.0))
+
+        wm, ws = since(c_main, "wall", im), since(c_stock, "wall", is_)
+        em, es = since(c_main, "evals", im), since(c_stock, "evals", is_)
+        rows[name] = dict(lam=lam, from_k0=start, wall_main_s=wm, wall_stock_s=ws,
+                          wall_ratio=ws / wm, evals_main=int(em), evals_stock=int(es),
+                          evals_ratio=es / em, wall_per_eval_main_ms=1e3 * wm / em,
+                          wall_per_eval_stock_ms=1e3 * ws / es)
+    errors = {}
+    for lam in (1.1, 1.2, lam_max):
+        e = dict(main=force_error(c_main, c_ref, lam), stock=force_error(c_stock, c_ref, lam))
+        if c_sref is not None:
+            e["stock_vs_stock_reference"] = force_error(c_stock, c_sref, lam)
+            e["stock_reference"] = force_error(c_sref, c_ref, lam)
+        errors[f"{lam:.4g}"] = e
+    res.update(to=rows, force_errors=errors, cpu_ratio=t_stock["cpu_s"] / t_main["cpu_s"])
+
+    smp = res["sample"]
     print()
-    print(f"paper sample {len(df.ids)} cells, circumferential, dlambda {a.dlambda:g}, "
-          f"{a.nprocs} rank(s); main job to lambda {lam_last:.4f} ({c_main['status']})")
-    print(f"{'':<22} {'main':>10} {'stock':>10} {'stock/main':>11}")
+    print(f"sample {smp['length']:g} x {smp['width']:g} x {smp['thickness']:g} um, "
+          f"{smp['cells']} cells, circumferential, dlambda {res['dlambda']:g}, "
+          f"{res['nprocs']} rank(s); main job to lambda {float(c_main['lam'][-1]):.4f} "
+          f"({res['main_status']}), stock to {lam_max:.4f}")
+    print("wall times since the deck started (relaxation included), or since the relaxed "
+          "sample at k = 0 ('stretch'); evaluations likewise")
+    print(f"{'':<28} {'main':>10} {'stock':>10} {'stock/main':>11}")
     for name, r in rows.items():
         if r is None:
             print(f"to {name}: not reached by both")
             continue
-        to = "to %.2f" % r["lam"]
-        print(f"{'wall ' + to:<22} {r['wall_main_s']:9.1f}s {r['wall_stock_s']:9.1f}s "
+        to = ("stretch " if r["from_k0"] else "") + "to %.2f" % r["lam"]
+        print(f"{'wall ' + to:<28} {r['wall_main_s']:9.1f}s {r['wall_stock_s']:9.1f}s "
               f"{r['wall_ratio']:10.2f}x")
-        print(f"{'evaluations ' + to:<22} {r['evals_main']:10d} {r['evals_stock']:10d} "
+        print(f"{'evals ' + to:<28} {r['evals_main']:10d} {r['evals_stock']:10d} "
               f"{r['evals_ratio']:10.2f}x")
-    print(f"{'CPU, whole run':<22} {t_main['cpu_s']:9.1f}s {t_stock['cpu_s']:9.1f}s "
+        print(f"{'wall per eval ' + to:<28} {r['wall_per_eval_main_ms']:8.1f}ms "
+              f"{r['wall_per_eval_stock_ms']:8.1f}ms "
+              f"{r['wall_per_eval_stock_ms'] / r['wall_per_eval_main_ms']:10.2f}x")
+    print(f"{'CPU, whole run':<28} {t_main['cpu_s']:9.1f}s {t_stock['cpu_s']:9.1f}s "
           f"{res['cpu_ratio']:10.2f}x")
-    print(f"grip force error against the reference (main job, ftol {a.ref_ftol:g} nN):")
+    print(f"grip force error against the reference (main job, ftol {res['ref_ftol_nN']:g} nN):")
     for lam, e in errors.items():
         extra = ""
         if "stock_reference" in e:
-            extra = (f"; stock vs its own reference (ftol {a.stock_ref_ftol:g}) "
-                     f"{e['stock_vs_stock_reference']:+.2e}, stock model {e['stock_reference']:+.2e}")
+            extra = (f"; stock vs its own reference (ftol {res['stock_ref_ftol_nN']:g}) "
+                     f"{e['stock_vs_stock_reference']:+.2e}, stock model "
+                     f"{e['stock_reference']:+.2e}")
         print(f"  lambda {lam}: main {e['main']:+.2e}, stock {e['stock']:+.2e}{extra}")
-    print(f"load average {load0:.1f} / {load1:.1f} on {os.cpu_count()} cores"
-          + (" (other jobs ran: wall times are inflated)" if max(load0, load1) > 1.5 else ""))
-    print(f"wrote {a.out}")
-    return 0
+    l0, l1 = res["load_average"]
+    print(f"load average {l0:.1f} / {l1:.1f} on {os.cpu_count()} cores"
+          + (" (other jobs ran: wall times are inflated)" if max(l0, l1) > 1.5 else ""))
+    return res
 
 
 if __name__ == "__main__":
