@@ -1,7 +1,7 @@
 """Opening angle against the outer layer's increase (issue 10, part 2; paper section 4.3): the
 ring of 1.4 mm with one axial cut and the axial strip (the scene defaults), their outer layer's
-kBT_c and kBT_x both raised by 0, 5, 10, 20, 50 %, and the paper's values (kBT_c +5.04 %, kBT_x
-+450 %: 9.38e-2 and 9.02e-3 mN um). For each: the opening angle gained by the ring (Chuong &
+kBT_c and kBT_x both raised by 0, 5, 10, 20, 50 % (and 2.5, 7.5 %: the ring's scatter), and
+the paper's values (kBT_c +5.04 %, kBT_x +450 %: 9.38e-2 and 9.02e-3 mN um). For each: the opening angle gained by the ring (Chuong &
 Fung's angle), the curvature changes of both, the multilayer estimate
 (tunica.scenes.opening.estimate), iterations, wall and CPU seconds. A table (<out>.md), a
 figure (<figures>/opening_study.png) and the pictures of the paper's values (Fig. 9:
@@ -10,7 +10,7 @@ figure (<figures>/opening_study.png) and the pictures of the paper's values (Fig
     python analysis/opening_study.py [--out results/opening_study] [--figures doc/figures]
                                      [--only LABEL ...] [--relax-by minimize]
 
-Some 12 runs, about 10 minutes on a loaded 2-core machine. Each run's row is appended to
+Some 16 runs, about 13 minutes on a loaded 2-core machine. Each run's row is appended to
 <out>.jsonl as soon as it is done, and rows already there are not run again: an interrupted
 study started again goes on.
 """
@@ -30,8 +30,8 @@ from tunica.scenes.opening.plot import plot_study, state_figure
 
 #: label -> (outer_increase_c, outer_increase_x) [%]
 INCREASES: dict[str, tuple[float, float]] = {
-    "0 %": (0.0, 0.0), "5 %": (5.0, 5.0), "10 %": (10.0, 10.0), "20 %": (20.0, 20.0),
-    "50 %": (50.0, 50.0),
+    "0 %": (0.0, 0.0), "2.5 %": (2.5, 2.5), "5 %": (5.0, 5.0), "7.5 %": (7.5, 7.5),
+    "10 %": (10.0, 10.0), "20 %": (20.0, 20.0), "50 %": (50.0, 50.0),
     "paper": (100.0 * (9.38e-2 / 8.93e-2 - 1.0), 450.0),
 }
 
@@ -67,7 +67,11 @@ def run_one(label: str, geometry: str, folder: Path, relax_by: str) -> dict[str,
 
 
 def _num(x: float, fmt: str) -> str:
-    return "" if x is None or (isinstance(x, float) and math.isnan(x)) else format(x, fmt)
+    """x formatted, "" for None or nan, no "-0.00" for a round-off below the last digit."""
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return ""
+    text = format(x, fmt)
+    return text[1:] if text.startswith("-") and float(text) == 0.0 else text
 
 
 def table(rows: list[dict[str, Any]]) -> str:
@@ -84,13 +88,14 @@ def table(rows: list[dict[str, Any]]) -> str:
             continue
         cells = [f"+{inc_c:.3g} %, +{inc_x:.3g} %"]
         if ring:
-            cells += [f"{ring['opening']:.2f} ({ring['estimate_opening']:.2f})",
+            cells += [f"{_num(ring['opening'], '.2f')} ({_num(ring['estimate_opening'], '.2f')})",
                       f"{ring['opening_reference']:.2f} -> {ring['opening_final']:.2f}",
-                      f"{ring['curvature_change']:.4f} ({ring['estimate_curvature_change']:.4f})"]
+                      f"{_num(ring['curvature_change'], '.4f')} "
+                      f"({_num(ring['estimate_curvature_change'], '.4f')})"]
         else:
             cells += ["", "", ""]
-        cells.append(f"{strip['curvature_change']:.4f} ({strip['estimate_curvature_change']:.4f})"
-                     if strip else "")
+        cells.append(f"{_num(strip['curvature_change'], '.4f')} "
+                     f"({_num(strip['estimate_curvature_change'], '.4f')})" if strip else "")
         cells.append(", ".join(str(sum(r["iterations"])) if r else "" for r in (ring, strip)))
         cells.append(", ".join(_num(r["wall_s"], ".0f") if r else "" for r in (ring, strip)))
         lines.append("| " + " | ".join(cells) + " |")
@@ -123,7 +128,8 @@ def figure(rows: list[dict[str, Any]], path: Path) -> None:
             ax.axhline(r[key], color="C3", lw=0.8, ls=":",
                        label=f"paper values (+{r['increase_c']:.3g} %, +{r['increase_x']:.0f} %)")
         ax.legend(fontsize=7)
-    axes[0].set_title("ring of 1.4 mm, one axial cut (Chuong & Fung angle)", fontsize=8)
+    axes[0].set_title("ring, inner radius 1.4 mm, one axial cut (Chuong & Fung angle)",
+                      fontsize=8)
     axes[1].set_title("axial strip 2 x 0.25 x 0.32 mm (< 0: outer face concave)", fontsize=8)
     axes[0].set_xlabel("outer layer kBT_c and kBT_x increase [%]")
     axes[1].set_xlabel("outer layer kBT_c and kBT_x increase [%]")

@@ -11,10 +11,13 @@ layer, and dumps both states; :func:`load` measures them::
     res.opening                 # opening angle gained [deg] (Chuong & Fung's definition)
     res.final.opening_angle     # the opening angle of the relaxed cut ring [deg]
     res.curvature_change        # of the mid-surface [1/mm]; < 0: bent towards the outer side
+    res.estimated()             # the multilayer estimate of both (tunica.scenes.opening.estimate)
+    opening.run("strip", relax_by="dynamics", integrator="brownian")   # over-damped dynamics
 
     python -m tunica.scenes.opening results/opening_ring   # the same numbers from a deck run
 
-Every keyword argument of :func:`run` is a deck variable (``-var NAME VALUE``), checked
+doc/scenes_opening.md has the definitions, the numbers and the pictures. Every keyword argument
+of :func:`run` is a deck variable (``-var NAME VALUE``), checked
 against the declarations of the deck's layers before anything runs.
 """
 
