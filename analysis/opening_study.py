@@ -5,7 +5,8 @@ the paper's values (kBT_c +5.04 %, kBT_x +450 %: 9.38e-2 and 9.02e-3 mN um). For
 Fung's angle), the curvature changes of both, the multilayer estimate
 (tunica.scenes.opening.estimate), iterations, wall and CPU seconds. A table (<out>.md), a
 figure (<figures>/opening_study.png) and the pictures of the paper's values (Fig. 9:
-<figures>/opening_ring.png, opening_strip.png).
+<figures>/opening_ring.png, opening_strip.png, coloured by the stress; *_change.png by the
+stress change from the homogeneous wall).
 
     python analysis/opening_study.py [--out results/opening_study] [--figures doc/figures]
                                      [--only LABEL ...] [--relax-by minimize]
@@ -176,9 +177,11 @@ def main() -> None:
     by = {(r["label"], r["geometry"]): r for r in rows}
     for geometry in ("ring", "strip"):
         if ("paper", geometry) in by:
-            state_figure(opening.load(by[("paper", geometry)]["out"]),
-                         figures / f"opening_{geometry}.png")
-    print(f"figures in {figures}: opening_study.png, opening_ring.png, opening_strip.png")
+            res = opening.load(by[("paper", geometry)]["out"])
+            state_figure(res, figures / f"opening_{geometry}.png")
+            state_figure(res, figures / f"opening_{geometry}_change.png", colour="change")
+    print(f"figures in {figures}: opening_study.png, opening_ring[_change].png, "
+          f"opening_strip[_change].png")
 
 
 if __name__ == "__main__":

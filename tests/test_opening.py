@@ -270,3 +270,12 @@ def test_pictures_and_command_line(tmp, strip, capsys):
     text = capsys.readouterr().out
     assert "strip" in text and "curvature" in text and "relaxed by minimize" in text
     assert main([str(tmp / "missing")]) == 2
+
+
+def test_picture_of_the_stress_change(tmp, strip):
+    from tunica.scenes.opening.plot import state_figure
+
+    png = state_figure(strip, tmp / "change.png", colour="change")
+    assert png.stat().st_size > 10_000
+    with pytest.raises(ValueError, match="colour = 'force'"):
+        state_figure(strip, tmp / "bad.png", colour="force")

@@ -33,7 +33,8 @@ def plot_state(frame: formats.DumpFrame, geometry: str, ax=None, colour: str = "
                outline: formats.DumpFrame | None = None, magnify: float = 1.0):
     """One state of a scene in its plane of bending (y-z for a ring, x-z for a strip), each
     cell a disc of its diameter coloured by :func:`cell_stress` (``colour="stress"``, symmetric
-    scale up to `limit` kPa) or by its layer; `outline`: another state drawn as grey circles
+    scale up to `limit` kPa), by its change from the `outline` state (``"change"``) or by its
+    layer (``"layer"``); `outline`: another state drawn as grey circles
     underneath (the reference, to see the change), and with it `magnify`: the cells drawn at
     outline + magnify x (displacement from the outline less that of the wall's middle, the
     cells within 5 % of its length of the middle: the free wall's drift removed), both dumps
@@ -56,11 +57,18 @@ def plot_state(frame: formats.DumpFrame, geometry: str, ax=None, colour: str = "
     if colour == "layer":
         values, cmap, label = frame["i_layer"], "viridis", "layer (0 = inner)"
         vmin, vmax = 0, frame["i_layer"].max()
-    else:
+    elif colour in ("stress", "change"):
         values = cell_stress(frame, geometry)
+        label = ("circumferential" if geometry == "ring" else "axial") + " stress [kPa]"
+        if colour == "change":
+            if outline is None:
+                raise ValueError("colour = 'change' needs the outline state to subtract")
+            values = values - cell_stress(outline, geometry)
+            label = label.replace("stress", "stress change")
         lim = limit or float(np.nanmax(np.abs(values))) or 1.0
         values, cmap, vmin, vmax = values, "coolwarm", -lim, lim
-        label = ("circumferential" if geometry == "ring" else "axial") + " stress [kPa]"
+    else:
+        raise ValueError(f"colour = {colour!r} must be 'stress', 'change' or 'layer'")
     if outline is not None:
         ax.add_collection(EllipseCollection(
             2.0 * outline["radius"], 2.0 * outline["radius"], np.zeros(len(outline["radius"])),
@@ -84,7 +92,10 @@ def plot_state(frame: formats.DumpFrame, geometry: str, ax=None, colour: str = "
 def state_figure(result: OpeningResult, path: str | Path, colour: str = "stress",
                  magnify: float | None = None) -> Path:
     """Before (the homogeneous wall) and after (the stronger outer layer), side by side, with
-    the measured angles and curvatures in the titles; written to `path`. `magnify`: the
+    the measured angles and curvatures in the titles; written to `path`. `colour`: "stress"
+    (both states on one scale), "change" (the reference's stress, and the final state
+    coloured by its stress change from the reference: the residual stress the stronger layer
+    adds) or "layer". `magnify`: the
     displacement from the reference state enlarged in the second picture (default 5 for a
     ring, 20 for a strip, whose bending is a few um over mm; said in its title)."""
     if magnify is None:
@@ -111,7 +122,9 @@ def state_figure(result: OpeningResult, path: str | Path, colour: str = "stress"
         final = frame is frames[1]
         if final and magnify != 1.0:
             text += f"\n(displacement from the reference x {magnify:g}; grey: the reference)"
-        plot_state(frame, result.geometry, ax=ax, colour=colour, limit=lim, title=text,
+        how = colour if final or colour != "change" else "stress"
+        plot_state(frame, result.geometry, ax=ax, colour=how,
+                   limit=None if colour == "change" else lim, title=text,
                    outline=frames[0] if final else None, magnify=magnify if final else 1.0)
     fig.suptitle(f"{result.geometry}: outer layer kBT_c +{result.increase_c:.3g} %, kBT_x "
                  f"+{result.increase_x:.3g} % (paper section 4.3, Fig. 9)", fontsize=9)
