@@ -2,9 +2,9 @@
 ring and the curvature of a wall's mid-surface, from cell positions (lengths in um, angles in
 rad unless a name says deg).
 
-Opening angle (Chuong & Fung 1986, J. Biomech. Eng. 108:189; Fung & Liu 1989, Circ. Res.
-64:1097): the angle between the two lines drawn from the midpoint M of the inner wall to the
-tips A, B of the inner wall of the cut ring. A closed ring has 0, a segment opened to a
+Opening angle (Chuong & Fung 1986, J. Biomech. Eng. 108:189; Liu & Fung 1988, J. Biomech.
+Eng. 110:82): the angle between the two lines drawn from the midpoint M of the inner wall to
+the tips A, B of the inner wall of the cut ring. A closed ring has 0, a segment opened to a
 straight strip 180 deg, one turned inside out more than 180 deg. For a circular arc whose
 central angle is Phi the inscribed-angle theorem gives alpha = pi - Phi / 2 (the "sector"
 form), which :func:`opening_angle` reproduces on points of a circle (tests).
