@@ -9,7 +9,7 @@ from typing import Sequence
 import numpy as np
 
 from ... import formats
-from .result import OpeningResult, load_frame
+from .result import OpeningResult, arc_coordinate, load_frame
 
 
 def cell_stress(frame: formats.DumpFrame, geometry: str) -> np.ndarray:
@@ -30,11 +30,15 @@ def cell_stress(frame: formats.DumpFrame, geometry: str) -> np.ndarray:
 
 def plot_state(frame: formats.DumpFrame, geometry: str, ax=None, colour: str = "stress",
                limit: float | None = None, title: str = "",
-               outline: formats.DumpFrame | None = None):
+               outline: formats.DumpFrame | None = None, magnify: float = 1.0):
     """One state of a scene in its plane of bending (y-z for a ring, x-z for a strip), each
     cell a disc of its diameter coloured by :func:`cell_stress` (``colour="stress"``, symmetric
-    scale up to `limit` kPa) or by its layer; `outline`: another state drawn as grey circles
-    underneath (the reference, to see the change)."""
+    scale up to `limit` kPa), by its change from the `outline` state (``"change"``) or by its
+    layer (``"layer"``); `outline`: another state drawn as grey circles
+    underneath (the reference, to see the change), and with it `magnify`: the cells drawn at
+    outline + magnify x (displacement from the outline less that of the wall's middle, the
+    cells within 5 % of its length of the middle: the free wall's drift removed), both dumps
+    sorted by id as the decks write them."""
     from ...plotting import _axes
 
     from matplotlib.collections import EllipseCollection
@@ -42,16 +46,29 @@ def plot_state(frame: formats.DumpFrame, geometry: str, ax=None, colour: str = "
     ax = _axes(ax)
     a, b = (1, 2) if geometry == "ring" else (0, 2)
     p = frame.positions
+    if outline is not None and magnify != 1.0:
+        ref = np.column_stack([frame[f"d2_xref[{k}]"] for k in (1, 2, 3)])
+        s = arc_coordinate(ref, geometry)
+        middle = np.abs(s - 0.5 * (s.min() + s.max())) <= 0.05 * (s.max() - s.min())
+        disp = p - outline.positions
+        p = outline.positions + magnify * (disp - disp[middle].mean(axis=0))
     order = np.argsort(p[:, 3 - a - b])  # the nearest cells drawn last
     d = 2.0 * frame["radius"][order]
     if colour == "layer":
         values, cmap, label = frame["i_layer"], "viridis", "layer (0 = inner)"
         vmin, vmax = 0, frame["i_layer"].max()
-    else:
+    elif colour in ("stress", "change"):
         values = cell_stress(frame, geometry)
+        label = ("circumferential" if geometry == "ring" else "axial") + " stress [kPa]"
+        if colour == "change":
+            if outline is None:
+                raise ValueError("colour = 'change' needs the outline state to subtract")
+            values = values - cell_stress(outline, geometry)
+            label = label.replace("stress", "stress change")
         lim = limit or float(np.nanmax(np.abs(values))) or 1.0
         values, cmap, vmin, vmax = values, "coolwarm", -lim, lim
-        label = ("circumferential" if geometry == "ring" else "axial") + " stress [kPa]"
+    else:
+        raise ValueError(f"colour = {colour!r} must be 'stress', 'change' or 'layer'")
     if outline is not None:
         ax.add_collection(EllipseCollection(
             2.0 * outline["radius"], 2.0 * outline["radius"], np.zeros(len(outline["radius"])),
@@ -72,9 +89,17 @@ def plot_state(frame: formats.DumpFrame, geometry: str, ax=None, colour: str = "
     return ax
 
 
-def state_figure(result: OpeningResult, path: str | Path, colour: str = "stress") -> Path:
+def state_figure(result: OpeningResult, path: str | Path, colour: str = "stress",
+                 magnify: float | None = None) -> Path:
     """Before (the homogeneous wall) and after (the stronger outer layer), side by side, with
-    the measured angles and curvatures in the titles; written to `path`."""
+    the measured angles and curvatures in the titles; written to `path`. `colour`: "stress"
+    (both states on one scale), "change" (the reference's stress, and the final state
+    coloured by its stress change from the reference: the residual stress the stronger layer
+    adds) or "layer". `magnify`: the
+    displacement from the reference state enlarged in the second picture (default 5 for a
+    ring, 20 for a strip, whose bending is a few um over mm; said in its title)."""
+    if magnify is None:
+        magnify = 5.0 if result.geometry == "ring" else 20.0
     import matplotlib
 
     matplotlib.use("Agg", force=False)
@@ -94,8 +119,13 @@ def state_figure(result: OpeningResult, path: str | Path, colour: str = "stress"
         text = f"{name}: curvature {state.curvature:.3g} 1/mm"
         if result.geometry == "ring":
             text += f", opening angle {state.opening_angle:.2f} deg"
-        plot_state(frame, result.geometry, ax=ax, colour=colour, limit=lim, title=text,
-                   outline=frames[0] if frame is frames[1] else None)
+        final = frame is frames[1]
+        if final and magnify != 1.0:
+            text += f"\n(displacement from the reference x {magnify:g}; grey: the reference)"
+        how = colour if final or colour != "change" else "stress"
+        plot_state(frame, result.geometry, ax=ax, colour=how,
+                   limit=None if colour == "change" else lim, title=text,
+                   outline=frames[0] if final else None, magnify=magnify if final else 1.0)
     fig.suptitle(f"{result.geometry}: outer layer kBT_c +{result.increase_c:.3g} %, kBT_x "
                  f"+{result.increase_x:.3g} % (paper section 4.3, Fig. 9)", fontsize=9)
     path = Path(path)
