@@ -70,6 +70,11 @@ def main() -> None:
     picks = rng.choice(len(signs), size=args.starts, replace=False)
     for n, pick in enumerate(picks, 1):
         start = {k: t3[k] * (1 + 0.2 * s) for k, s in zip(NAMES, signs[pick])}
+        # lmax_c - 20 % (1.016) lies below the fit's bound (a chain shorter than the relaxed
+        # bond): such a start is moved just inside its bounds, and the table says so
+        for k in NAMES:
+            low, high = calibration.DEFAULT_BOUNDS[k]
+            start[k] = min(max(start[k], low * 1.001), high / 1.001)
         print(f"start {n}: " + ", ".join(f"{k} {100 * (start[k] / t3[k] - 1):+.0f} %"
                                          for k in NAMES), flush=True)
         t0 = time.perf_counter()
