@@ -6,6 +6,7 @@ lambda 1.2 and to the lock. A Pareto figure (largest sigma error against time) a
 
     python analysis/accuracy_study.py [--direction circumferential] [--out results/accuracy]
                                       [--only LABEL ...] [--repeat 1]
+                                      [--sample paper|representative] [--cost cpu|wall]
 
 Slow study (some 25 runs of the paper sample, ~40 minutes on 2 cores). Each run's row is
 appended to <out>.jsonl as soon as it is done, and rows already there are not run again: an
@@ -24,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from tunica import models, plotting
+from tunica import models, plotting, runner
 from tunica.scenes import stretch
 
 REFERENCE = {"ftol": 0.01, "dlambda": 0.005}
@@ -110,6 +111,13 @@ def main() -> None:
                         help="folder of the figure (the README's; made if missing)")
     parser.add_argument("--only", nargs="+", metavar="LABEL", help="run only these settings")
     parser.add_argument("--repeat", type=int, default=1, help="runs per setting, best time")
+    parser.add_argument("--sample", default="paper", choices=("paper", "representative"),
+                        help="sample of every run (representative: the periodic slice of the "
+                             "calibration, minutes instead of the paper sample's ~40)")
+    parser.add_argument("--cost", default="cpu", choices=("cpu", "wall"),
+                        help="time axis of the Pareto figure: CPU seconds (default: hardly "
+                             "disturbed by other load; an MPI run counts every rank) or wall "
+                             "seconds to the lock")
     args = parser.parse_args()
     out = Path(args.out)
     folder = out.parent / f"{out.name}_runs"
@@ -121,13 +129,22 @@ def main() -> None:
             if line.strip():
                 row = json.loads(line)
                 done[row["label"]] = row
-    todo = [("reference", REFERENCE)] + [(k, v) for k, v in SETTINGS.items()
-                                         if not args.only or k in args.only]
+    base = {} if args.sample == "paper" else {"sample": args.sample}
+    todo = [("reference", {**base, **REFERENCE})] + [
+        (k, {**base, **v}) for k, v in SETTINGS.items()
+        if (not args.only or k in args.only) and not (base and "sample" in v)]
     for label, settings in todo:
         if label in done:
             continue
         print(f"{label}: {settings} ...", flush=True)
-        row = run_one(label, settings, args.direction, folder, args.repeat)
+        try:
+            row = run_one(label, settings, args.direction, folder, args.repeat)
+        except runner.LammpsError as err:      # a setting the scene refuses: say so, go on
+            print(f"  {err}", flush=True)
+            with open(rows_path, "a") as f:
+                f.write(json.dumps({"label": label, "error": str(err)}) + "\n")
+            done[label] = {"label": label, "error": str(err)}
+            continue
         print(f"  {row['status']}, {row['cells']} cells, lock {row['lock']:.4f}, "
               f"{row['wall_to_1.2_s']:.1f} s to 1.2, {row['wall_to_lock_s']:.1f} s to the lock, "
               f"{row['iterations']} iterations", flush=True)
@@ -138,6 +155,9 @@ def main() -> None:
     table = []
     for label, _ in todo[1:]:
         row = done[label]
+        if "error" in row:
+            print(f"{label}: not run ({row['error']})")
+            continue
         err = stretch.accuracy_errors(stretch.load(row["out"]), ref, AT)
         table.append((label, row, err))
     # the Markdown table of the README
@@ -159,15 +179,18 @@ def main() -> None:
     Path(f"{out}.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
     # Pareto figure: largest sigma error (floored at 1e-5 so exact-looking runs still show)
-    cost = [row["wall_to_lock_s"] for _, row, _ in table]
+    key = "cpu_s" if args.cost == "cpu" else "wall_to_lock_s"
+    cost = [row.get(key, math.nan) for _, row, _ in table]
     error = [max(e["sigma_max"], 1e-5) if math.isfinite(e["sigma_max"]) else math.nan
              for _, _, e in table]
     ax = plotting.plot_pareto(cost, error, [lab for lab, _, _ in table],
-                              xlabel="wall time to the lock [s]",
+                              xlabel=("CPU time of the run [s]" if args.cost == "cpu"
+                                      else "wall time to the lock [s]"),
                               ylabel="largest |sigma error| at 1.1, 1.2, 1.25")
-    ax.set_title(f"{args.direction} pull, paper sample: error against a tight reference run",
-                 fontsize=8)
-    png = Path(args.figures) / f"accuracy_{args.direction}.png"
+    ax.set_title(f"{args.direction} pull, {args.sample} sample: error against a tight "
+                 "reference run", fontsize=8)
+    png = Path(args.figures) / (f"accuracy_{args.direction}.png" if args.sample == "paper"
+                                else f"accuracy_{args.direction}_{args.sample}.png")
     png.parent.mkdir(parents=True, exist_ok=True)
     ax.get_figure().savefig(png, dpi=150)
     front = plotting.pareto_front(cost, error)
