@@ -16,7 +16,8 @@ serially (``--nprocs``):
   tolerance (what the stock run's error is made of: the minimiser or the model).
 
 Reported: wall time (since the deck started) to lambda 1.2 and to the last stretch, CPU time of
-each whole run (all processes), force evaluations (from the log, relaxation included), and the
+each whole run (all processes) and of the minimisations to each stretch (loop time x %CPU of
+the log), force evaluations (from the log, relaxation included), and the
 relative error of the grip force at lambda 1.1, 1.2 and the last stretch against the reference.
 Wall times are disturbed by other jobs on the machine; CPU seconds and evaluation counts less.
 
@@ -48,6 +49,8 @@ HERE = Path(__file__).resolve().parent
 STOCK_DECK = HERE / "stretch_stock.in"
 CIRC = np.array([0.0, 1.0, 0.0])  # the circumferential direction of the flat strip (frame axis)
 EVALS = re.compile(r"Iterations, force evaluations\s*=\s*(\d+)\s+(\d+)")
+LOOP = re.compile(r"^Loop time of (\S+) on")
+CPU_USE = re.compile(r"^\s*(\S+)% CPU use with")
 
 
 # --------------------------------------------------------------------------------------------
@@ -137,27 +140,37 @@ def run_timed(cmd: list[str], cwd: Path, label: str) -> dict:
     return dict(wall_s=wall, cpu_s=cpu)
 
 
-def evaluations(log: Path) -> dict[str, int]:
-    """Force evaluations per minimize label of a log (the text after '@minimize ' up to
-    ' try'), summed over the tries of a label."""
-    out: dict[str, int] = {}
-    label = None
+def evaluations(log: Path) -> tuple[dict[str, int], dict[str, float]]:
+    """Force evaluations and CPU seconds (loop time x its %CPU) per minimize label of a log
+    (the text after '@minimize ' up to ' try'), summed over the tries of a label."""
+    evals: dict[str, int] = {}
+    cpu: dict[str, float] = {}
+    label, loop = None, 0.0
     for line in log.read_text(errors="replace").splitlines():
         if line.startswith("@minimize "):
             label = line[len("@minimize "):].rsplit(" try ", 1)[0].strip()
-        elif label is not None and (m := EVALS.search(line)):
-            out[label] = out.get(label, 0) + int(m[2])
-    return out
+        elif label is None:
+            continue
+        elif m := LOOP.match(line):
+            loop = float(m[1])
+        elif m := CPU_USE.match(line):
+            cpu[label] = cpu.get(label, 0.0) + loop * float(m[1]) / 100.0
+        elif m := EVALS.search(line):
+            evals[label] = evals.get(label, 0) + int(m[2])
+    return evals, cpu
 
 
 def curve(dat: Path, log: Path) -> dict:
-    """lambda, F, cumulative wall time and cumulative force evaluations per increment."""
+    """lambda, F, and cumulative wall time, force evaluations and CPU seconds of the
+    minimisations per increment."""
     t = formats.read_table(dat)
-    ev = evaluations(log)
+    ev, cpu = evaluations(log)
     k = t.columns["k"].astype(int)
-    per_inc = np.array([ev.get(f"k={i}", 0) for i in k])
+    labels = [f"k={i}" for i in k]
     return dict(lam=t.columns["lambda"], F=t.columns["F_nN"], wall=t.columns["wall_total_s"],
-                evals=ev.get("relax", 0) + np.cumsum(per_inc), status=t.status)
+                evals=ev.get("relax", 0) + np.cumsum([ev.get(x, 0) for x in labels]),
+                cpu=cpu.get("relax", 0.0) + np.cumsum([cpu.get(x, 0.0) for x in labels]),
+                status=t.status)
 
 
 def at_stretch(c: dict, lam: float) -> int | None:
@@ -292,8 +305,13 @@ def report(res: dict) -> dict:
 
         wm, ws = since(c_main, "wall", im), since(c_stock, "wall", is_)
         em, es = since(c_main, "evals", im), since(c_stock, "evals", is_)
+        if "cpu" in c_main and "cpu" in c_stock:
+            cm, cs = since(c_main, "cpu", im), since(c_stock, "cpu", is_)
+        else:
+            cm = cs = float("nan")
         rows[name] = dict(lam=lam, from_k0=start, wall_main_s=wm, wall_stock_s=ws,
-                          wall_ratio=ws / wm, evals_main=int(em), evals_stock=int(es),
+                          wall_ratio=ws / wm, cpu_main_s=cm, cpu_stock_s=cs, cpu_ratio=cs / cm,
+                          evals_main=int(em), evals_stock=int(es),
                           evals_ratio=es / em, wall_per_eval_main_ms=1e3 * wm / em,
                           wall_per_eval_stock_ms=1e3 * ws / es)
     errors = {}
@@ -321,6 +339,8 @@ def report(res: dict) -> dict:
         to = ("stretch " if r["from_k0"] else "") + "to %.2f" % r["lam"]
         print(f"{'wall ' + to:<28} {r['wall_main_s']:9.1f}s {r['wall_stock_s']:9.1f}s "
               f"{r['wall_ratio']:10.2f}x")
+        print(f"{'CPU (minimize) ' + to:<28} {r['cpu_main_s']:9.1f}s {r['cpu_stock_s']:9.1f}s "
+              f"{r['cpu_ratio']:10.2f}x")
         print(f"{'evals ' + to:<28} {r['evals_main']:10d} {r['evals_stock']:10d} "
               f"{r['evals_ratio']:10.2f}x")
         print(f"{'wall per eval ' + to:<28} {r['wall_per_eval_main_ms']:8.1f}ms "
