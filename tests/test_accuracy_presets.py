@@ -13,7 +13,7 @@ from tunica import decks, formats
 from tunica.scenes import stretch
 
 #: preset -> (ftol [nN], dlambda), as lib/accuracy.in documents them
-PRESETS = {"fast": (3.0, 0.04), "default": (1.0, 0.02), "accurate": (0.3, 0.01)}
+PRESETS = {"fast": (10.0, 0.02), "default": (1.0, 0.02), "accurate": (0.3, 0.01)}
 
 
 def _settings(out) -> tuple[float, float]:
@@ -43,7 +43,7 @@ def test_preset_sets_tolerance_and_increment(tmp_path, preset):
 def test_user_variable_wins_over_preset(tmp_path):
     stretch.run("axial", accuracy="fast", ftol=0.5, lambda_max=1.04, out=str(tmp_path / "f"),
                 datadir=str(tmp_path / "data"), final_dump=False, **SMALL)
-    assert _settings(tmp_path / "f") == (0.5, 0.04)
+    assert _settings(tmp_path / "f") == (0.5, PRESETS["fast"][1])
 
 
 def test_unknown_preset_is_an_error_naming_it(tmp_path):

@@ -382,3 +382,18 @@ def test_output_without_watch_ends_cleanly(tmp_path):
         run_lammps(tmp_path, "bad", body.format(out="bad") + "no_such_command\n")
     assert not (tmp_path / "bad.lock").exists()
     assert (tmp_path / "bad.dat").read_text().splitlines()[-1].startswith("# status")
+
+
+def test_relaxed_data_path_is_written(tmp_path):
+    """-var relaxed_data with a path (slashes, dots: words the if command cannot compare)
+    writes the relaxed sample there, and tunica same compares such words."""
+    path = tmp_path / "sub.dir" / "relaxed.data"
+    path.parent.mkdir()
+    stretch.run("axial", lambda_max=1.02, out=str(tmp_path / "s"), datadir=str(tmp_path / "d"),
+                relaxed_data=str(path), final_dump=False, **SMALL)
+    assert path.is_file() and "Atoms" in path.read_text()
+    run_lammps(tmp_path, "same", "tunica same a results/x.data results/x.data\n"
+               "tunica same b results/x.data none\n"
+               "tunica check \"${a} == 1 && ${b} == 0\" \"tunica same: a = ${a}, b = ${b}\"\n")
+    with pytest.raises(runner.LammpsError, match="tunica same: expected VAR A B"):
+        run_lammps(tmp_path, "same2", "tunica same a b\n")

@@ -109,13 +109,15 @@ std::string quoted(const std::string &value)
 void TunicaCommand::command(int narg, char **arg)
 {
   if (narg < 1)
-    error->all(FLERR, "tunica: expected a sub-command (param, check, output, watch, "
+    error->all(FLERR, "tunica: expected a sub-command (param, check, same, output, watch, "
                       "interrupted, save or resume_table)");
   const std::string sub = arg[0];
   if (sub == "param")
     param(narg - 1, arg + 1);
   else if (sub == "check")
     check(narg - 1, arg + 1);
+  else if (sub == "same")
+    same(narg - 1, arg + 1);
   else if (sub == "output")
     output(narg - 1, arg + 1);
   else if (sub == "interrupted")
@@ -127,7 +129,7 @@ void TunicaCommand::command(int narg, char **arg)
   else if (sub == "resume_table")
     resume_table(narg - 1, arg + 1);
   else
-    error->all(FLERR, "tunica: unknown sub-command '{}' (expected param, check, output, "
+    error->all(FLERR, "tunica: unknown sub-command '{}' (expected param, check, same, output, "
                       "watch, interrupted, save or resume_table)", sub);
 }
 
@@ -217,6 +219,16 @@ void TunicaCommand::check(int narg, char **arg)
   std::string cond = substituted(arg[0]);
   if (input->variable->evaluate_boolean(&cond[0]) != 0.0) return;
   error->all(FLERR, substituted(arg[1]));
+}
+
+/* tunica same VAR A B: VAR = 1 if the words A and B are equal, else 0. The if command cannot
+   compare words such as file paths: its Boolean parser reads / and . as operators. */
+
+void TunicaCommand::same(int narg, char **arg)
+{
+  if (narg != 3)
+    error->all(FLERR, "tunica same: expected VAR A B (three words), got {} arguments", narg);
+  input->variable->set(fmt::format("{} equal {}", arg[0], strcmp(arg[1], arg[2]) == 0 ? 1 : 0));
 }
 
 /* tunica output PREFIX */

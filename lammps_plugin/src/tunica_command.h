@@ -66,6 +66,7 @@ class TunicaCommand : public Command {
  private:
   void param(int, char **);
   void check(int, char **);
+  void same(int, char **);
   void output(int, char **);
   void watch(int, char **);
   void interrupted(int, char **);
