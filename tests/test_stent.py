@@ -12,7 +12,6 @@ import pytest
 from tunica import lattice, runner, stress
 from tunica.scenes import stent
 from tunica.scenes.stent import pattern as pat
-from tunica.scenes.stent import tool_variables
 from tunica.scenes.stent.cli import group_lines
 from tunica.scenes.stent.result import read_struts
 
@@ -271,11 +270,11 @@ def test_per_cell_stresses_sum_to_the_stock_virial(short_run, tmp_path):
     components; both from the same pair and bond forces, the same state)."""
     import tunica
 
-    values = tool_variables({**{k: str(v) for k, v in SHORT.items()}, "out": str(tmp_path / "v"),
-                             "datadir": str(short_run.out.parent / "data"), "ramp": "1",
-                             "drive": "minimize",
-                             "stent_dump": "no", "ftol": "0.05", "relaxed": "no",
-                             "inputs": str(tunica.inputs_dir())})
+    values = runner.tool_commands(
+        {**{k: str(v) for k, v in SHORT.items()}, "out": str(tmp_path / "v"),
+         "datadir": str(short_run.out.parent / "data"), "ramp": "1", "drive": "minimize",
+         "stent_dump": "no", "ftol": "0.05", "relaxed": "no",
+         "inputs": str(tunica.inputs_dir())}, stent.variables())
     lmp = tunica.lammps(cmdargs=["-nocite", "-log", "none", "-screen", "none"])
     try:
         for name, value in values.items():

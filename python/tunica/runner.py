@@ -26,7 +26,7 @@ import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Mapping
+from typing import Any, Callable, Iterable, Mapping
 
 from . import _plugin, decks, formats
 
@@ -141,6 +141,53 @@ def variable_command(name: str, value: str) -> str:
     """``variable NAME index VALUE``, quoted so that any text survives."""
     quote = '"""' if '"' in value else '"'
     return f"variable {name} index {quote}{value}{quote}"
+
+
+#: deck variables naming a command a deck shells out to -> (console script, module to run
+#: with this Python when the script is not on PATH, as in a source tree)
+TOOL_COMMANDS = {"lattice_cmd": ("tunica-lattice", "tunica.cli_lattice"),
+                 "stent_cmd": ("tunica-stent", "tunica.scenes.stent.cli")}
+
+
+def tool_commands(values: Mapping[str, str], declared: Iterable[str]) -> dict[str, str]:
+    """`values` with the tool commands of :data:`TOOL_COMMANDS` that the deck declares
+    (`declared`: its variable names) and `values` does not set, filled in with
+    ``python -m module`` when the console script is not on PATH (tests from a source tree)."""
+    out = dict(values)
+    for name, (script, module) in TOOL_COMMANDS.items():
+        if name in declared and name not in out and shutil.which(script) is None:
+            out[name] = f"{sys.executable} -m {module}"
+    return out
+
+
+def run_scene(deck: Path, deck_variables: Mapping[str, Any], *,
+              progress_prefixes: tuple[str, ...] = (), nprocs: int = 1,
+              progress: bool | Callable[[str], None] = True, in_process: bool | None = None,
+              lmp: Any = None, cwd: str | os.PathLike | None = None) -> DeckRun:
+    """Run a scene's deck the way every scene package does: check `deck_variables` against
+    the deck's declarations (ValueError naming a bad one), fill in the tool commands it
+    declares (:data:`TOOL_COMMANDS`), show progress, run (:func:`run_deck`), and return the
+    run with its output prefix resolved against `cwd`.
+
+    progress : True prints the lines starting with one of `progress_prefixes`; a callable gets
+    every line; False is silent.
+    """
+    params = decks.deck_params(deck, model=deck_variables.get("model"))
+    values = tool_commands(decks.check_variables(params, dict(deck_variables), deck.name),
+                           params)
+
+    def show(line: str) -> None:
+        if line.startswith(progress_prefixes):
+            print("  " + line, flush=True)
+
+    on_line = progress if callable(progress) else (show if progress else None)
+    done = run_deck(deck, values, nprocs=nprocs, in_process=in_process, lmp=lmp,
+                    on_line=on_line, cwd=cwd)
+    if done.output is None:
+        raise RuntimeError(f"{deck.name} did not announce its output prefix")
+    if cwd is not None and not done.output.is_absolute():
+        done.output = Path(cwd) / done.output
+    return done
 
 
 def run_deck(deck: str | os.PathLike, variables: Mapping[str, Any] | None = None, *,

@@ -24,8 +24,6 @@ against the declarations of the deck's layers before anything runs.
 from __future__ import annotations
 
 import os
-import shutil
-import sys
 from pathlib import Path
 from typing import Any, Callable
 
@@ -58,11 +56,6 @@ def variables(geometry: str = "ring", model: str | None = None,
     return decks.deck_params(deck(geometry, inputs), model=model)
 
 
-def _print_progress(line: str) -> None:
-    if line.startswith(PROGRESS_PREFIXES):
-        print("  " + line, flush=True)
-
-
 def run(geometry: str = "ring", *, nprocs: int = 1,
         progress: bool | Callable[[str], None] = True, inputs: str | os.PathLike | None = None,
         in_process: bool | None = None, lmp: Any = None, **deck_variables: Any
@@ -91,16 +84,9 @@ def run(geometry: str = "ring", *, nprocs: int = 1,
     tunica.runner.LammpsError
         When the deck stops with an ERROR (e.g. a relaxation that does not converge).
     """
-    path = deck(geometry, inputs)
-    params = decks.deck_params(path, model=deck_variables.get("model"))
-    values = decks.check_variables(params, deck_variables, path.name)
-    if "lattice_cmd" not in values and shutil.which("tunica-lattice") is None:
-        values["lattice_cmd"] = f"{sys.executable} -m tunica.cli_lattice"
-    on_line = progress if callable(progress) else (_print_progress if progress else None)
-    done = runner.run_deck(path, values, nprocs=nprocs, in_process=in_process, lmp=lmp,
-                           on_line=on_line)
-    if done.output is None:
-        raise RuntimeError(f"{path.name} did not announce its output prefix")
+    done = runner.run_scene(deck(geometry, inputs), deck_variables,
+                            progress_prefixes=PROGRESS_PREFIXES, nprocs=nprocs,
+                            progress=progress, in_process=in_process, lmp=lmp)
     result = load(done.output)
     if progress is True:
         print(f"  {geometry}: {summary(result)}; {done.wall:.1f} s", flush=True)

@@ -15,8 +15,6 @@ declarations before anything runs (``stent.variables()`` lists them).
 from __future__ import annotations
 
 import os
-import shutil
-import sys
 from pathlib import Path
 from typing import Any, Callable
 
@@ -40,22 +38,6 @@ def variables(model: str | None = None, inputs: str | os.PathLike | None = None
               ) -> dict[str, decks.Param]:
     """The deck variables of the stent scene (with those of `model`, default the deck's)."""
     return decks.deck_params(deck(inputs), model=model)
-
-
-def _print_progress(line: str) -> None:
-    if line.startswith(PROGRESS_PREFIXES):
-        print("  " + line, flush=True)
-
-
-def tool_variables(values: dict[str, str]) -> dict[str, str]:
-    """Fill in the commands of the tools the deck shells out to when their console scripts
-    are not on PATH (tests run from a source tree)."""
-    out = dict(values)
-    if "lattice_cmd" not in out and shutil.which("tunica-lattice") is None:
-        out["lattice_cmd"] = f"{sys.executable} -m tunica.cli_lattice"
-    if "stent_cmd" not in out and shutil.which("tunica-stent") is None:
-        out["stent_cmd"] = f"{sys.executable} -m tunica.scenes.stent.cli"
-    return out
 
 
 def run(*, nprocs: int = 1, progress: bool | Callable[[str], None] = True,
@@ -84,15 +66,10 @@ def run(*, nprocs: int = 1, progress: bool | Callable[[str], None] = True,
     tunica.runner.LammpsError
         When the deck stops with an ERROR.
     """
-    path = deck(inputs)
-    params = decks.deck_params(path, model=deck_variables.get("model"))
-    values = tool_variables(decks.check_variables(params, deck_variables, path.name))
-    on_line = progress if callable(progress) else (_print_progress if progress else None)
-    done = runner.run_deck(path, values, nprocs=nprocs, in_process=in_process, lmp=lmp,
-                           on_line=on_line, cwd=cwd)
-    if done.output is None:
-        raise RuntimeError(f"{path.name} did not announce its output prefix")
-    out = done.output if cwd is None or done.output.is_absolute() else Path(cwd) / done.output
+    done = runner.run_scene(deck(inputs), deck_variables, progress_prefixes=PROGRESS_PREFIXES,
+                            nprocs=nprocs, progress=progress, in_process=in_process, lmp=lmp,
+                            cwd=cwd)
+    out = done.output
     result = load(out)
     result.wall = done.wall
     if progress is True:

@@ -23,8 +23,6 @@ per increment, written as it goes), ``<out>.log`` (the LAMMPS log).
 from __future__ import annotations
 
 import os
-import shutil
-import sys
 from pathlib import Path
 from typing import Any, Callable
 
@@ -50,11 +48,6 @@ def variables(direction: str = "circumferential", model: str | None = None,
               inputs: str | os.PathLike | None = None) -> dict[str, decks.Param]:
     """The deck variables of a stretch test (with those of `model`, default the deck's)."""
     return decks.deck_params(deck(direction, inputs), model=model)
-
-
-def _print_progress(line: str) -> None:
-    if line.startswith(PROGRESS_PREFIXES):
-        print("  " + line, flush=True)
 
 
 def run(direction: str = "circumferential", *, nprocs: int = 1,
@@ -85,16 +78,9 @@ def run(direction: str = "circumferential", *, nprocs: int = 1,
     tunica.runner.LammpsError
         When the deck stops with an ERROR.
     """
-    path = deck(direction, inputs)
-    params = decks.deck_params(path, model=deck_variables.get("model"))
-    values = decks.check_variables(params, deck_variables, path.name)
-    if "lattice_cmd" not in values and shutil.which("tunica-lattice") is None:
-        values["lattice_cmd"] = f"{sys.executable} -m tunica.cli_lattice"
-    on_line = progress if callable(progress) else (_print_progress if progress else None)
-    done = runner.run_deck(path, values, nprocs=nprocs, in_process=in_process, lmp=lmp,
-                           on_line=on_line)
-    if done.output is None:
-        raise RuntimeError(f"{path.name} did not announce its output prefix")
+    done = runner.run_scene(deck(direction, inputs), deck_variables,
+                            progress_prefixes=PROGRESS_PREFIXES, nprocs=nprocs,
+                            progress=progress, in_process=in_process, lmp=lmp)
     result = load(done.output)
     if progress is True:
         print(f"  {direction}: {result.status}, {len(result)} increments, {done.wall:.1f} s, "
