@@ -42,10 +42,15 @@ def main() -> None:
                         help="last stretch of every run (1.36: past the data's 1.33; the JKR "
                              "runs would otherwise go on to rupture, ~1.5, for minutes more)")
     parser.add_argument("--nprocs", type=int, default=1, help="MPI ranks per run")
+    parser.add_argument("--directions", nargs="+", default=["circumferential", "axial"],
+                        choices=("circumferential", "axial"))
+    parser.add_argument("--skip", nargs="+", default=[], metavar="MODEL",
+                        help="model files to leave out (e.g. wmlc_pow, whose axial run finds "
+                             "no equilibrium past lambda 1.16 and runs for more than half an hour)")
     args = parser.parse_args()
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    runs = list(MODELS)
+    runs = [(label, f) for label, f in MODELS if f not in args.skip]
     if Path(args.fitted).is_file():
         runs.insert(1, ("wmlc + neo-Hookean, fitted", str(Path(args.fitted).resolve())))
     else:
@@ -53,7 +58,7 @@ def main() -> None:
     data = experiment.reference_curve()
     Path(args.figures).mkdir(parents=True, exist_ok=True)
     table = []
-    for direction in ("circumferential", "axial"):
+    for direction in args.directions:
         curves = []
         for label, model_file in runs:
             def progress(ev: calibration.Evaluation, label=label) -> None:
