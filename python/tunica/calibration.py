@@ -130,8 +130,7 @@ class Model:
         cached = False
         if done.is_file():
             result = stretch.load(out)
-            cached = result.status in ("finished", "locked", "ruptured", "not_converged",
-                                       "overstretched")
+            cached = result.status in stretch.ENDED
         if not cached:
             result = stretch.run(direction, progress=False, nprocs=self.nprocs, out=str(out),
                                  datadir=str(self.cache / "data"), **{**self.base, **values})

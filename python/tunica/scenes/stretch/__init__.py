@@ -27,9 +27,9 @@ from pathlib import Path
 from typing import Any, Callable
 
 from ... import decks, inputs_dir, runner
-from .result import StretchResult, accuracy_errors, load, parse_log
+from .result import ENDED, StretchResult, accuracy_errors, load, parse_log
 
-__all__ = ["DECKS", "DIRECTIONS", "StretchResult", "deck", "load", "parse_log", "run",
+__all__ = ["DECKS", "DIRECTIONS", "ENDED", "StretchResult", "deck", "load", "parse_log", "run",
            "variables"]
 
 DECKS = {"circumferential": "stretch_circ.in", "axial": "stretch_axial.in"}

@@ -23,7 +23,12 @@ COLUMNS = {"k": "k", "lambda": "lam", "F_nN": "force", "A_um2": "area", "sigma_k
            "wall_s": "wall", "wall_total_s": "wall_total", "n_contacts": "n_contacts",
            "n_broken": "n_broken"}
 INT_COLUMNS = ("k", "n_beyond", "iters", "tries", "converged", "n_contacts", "n_broken")
-STATUSES = ("finished", "locked", "ruptured", "not_converged", "running")
+#: statuses of a run that ended on one of its stop rules (protocols/uniaxial/stop.in): a whole
+#: curve, as far as the model goes
+ENDED = ("finished", "locked", "ruptured", "not_converged", "overstretched")
+#: every status of a result table ('running': no status line yet, the run goes on or was
+#: killed; 'interrupted' and 'error' end a run early)
+STATUSES = ENDED + ("interrupted", "error", "running")
 MARKER = "@minimize "
 CRITERION = "Stopping criterion = "
 
@@ -52,7 +57,8 @@ class StretchResult:
     criterion : the minimiser's stopping criterion of the increment's last try (from the log;
         '' if unknown)
     relax_criterion : stopping criterion of the relaxation's last try
-    status : 'finished', 'locked', 'ruptured', 'not_converged', or 'running' (interrupted / in
+    status : one of :data:`STATUSES`: 'finished', 'locked', 'ruptured', 'not_converged',
+        'overstretched', 'interrupted', 'error' or 'running' (interrupted / in
         progress)
     zstop, zcont : the run's stop threshold and the wlc continuation threshold (nan without
         wlc bonds), from the header
