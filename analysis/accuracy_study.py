@@ -7,9 +7,11 @@ lambda 1.2 and to the lock. A Pareto figure (largest sigma error against time) a
     python analysis/accuracy_study.py [--direction circumferential] [--out results/accuracy]
                                       [--only LABEL ...] [--repeat 1]
                                       [--sample paper|representative] [--cost cpu|wall]
+                                      [--budget 1]
 
-Slow study (some 25 runs of the paper sample, ~40 minutes on 2 cores). Each run's row is
-appended to <out>.jsonl as soon as it is done, and rows already there are not run again: an
+Slow study (some 25 runs of the paper sample, ~35 minutes on an idle machine; a setting still
+running after the reference run's wall time (--budget) is stopped there: it is dominated by the
+reference). Each run's row is appended to <out>.jsonl as soon as it is done, and rows already there are not run again: an
 interrupted study started again goes on. Writes <figures>/accuracy_<direction>.png and <out>.md (the README's table).
 """
 
@@ -19,34 +21,40 @@ import argparse
 import json
 import math
 import resource
+import threading
 import time
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from tunica import models, plotting, runner
+from tunica import _plugin, models, plotting, runner
 from tunica.scenes import stretch
 
-REFERENCE = {"ftol": 0.01, "dlambda": 0.005}
+#: the tight reference: ftol 0.01 nN, increments of 0.005, the minimiser settings of the
+#: layers (quadratic line search, dmax 2) and the secant predictor
+REFERENCE = {"ftol": 0.01, "dlambda": 0.005, "linesearch": "quadratic", "dmax": 2.0,
+             "predictor": "secant"}
 T3 = models.parameters("table3_wmlc_neohookean")
 SCALE_24 = (24 / 36) ** 3
 
-#: label -> deck variables changed from the defaults (ftol 1 nN, dlambda 0.02, cg quadratic,
-#: dmax 2 um, secant predictor, exact neo-Hookean, paper sample, R 36 um, skin 10 um, 1 rank)
+#: label -> deck variables changed from the defaults (the default accuracy preset: ftol 10 nN,
+#: dlambda 0.02, cg with the forcezero line search, dmax 0.5 um; quadratic predictor, exact
+#: neo-Hookean, paper sample, R 36 um, skin 10 um, 1 rank)
 SETTINGS: dict[str, dict[str, Any]] = {
     "default": {},
-    "ftol 10": {"ftol": 10},
+    "ftol 30 (preset fast)": {"ftol": 30},
     "ftol 3": {"ftol": 3},
+    "ftol 1": {"ftol": 1},
     "ftol 0.3": {"ftol": 0.3},
-    "ftol 0.1": {"ftol": 0.1},
     "dlambda 0.04": {"dlambda": 0.04},
     "dlambda 0.01": {"dlambda": 0.01},
+    "predictor secant": {"predictor": "secant"},
     "predictor affine": {"predictor": "affine"},
+    "cg quadratic": {"linesearch": "quadratic"},
     "cg backtrack": {"linesearch": "backtrack"},
-    "cg forcezero": {"linesearch": "forcezero"},
-    "dmax 0.5": {"dmax": 0.5},
-    "dmax 5": {"dmax": 5},
+    "dmax 0.25": {"dmax": 0.25},
+    "dmax 2": {"dmax": 2.0},
     "sd": {"min_style": "sd"},
     "fire": {"min_style": "fire"},
     "hftn": {"min_style": "hftn"},
@@ -56,11 +64,13 @@ SETTINGS: dict[str, dict[str, Any]] = {
     "skin 5": {"skin": 5},
     "skin 20": {"skin": 20},
     "2 MPI ranks": {"nprocs": 2},
-    # combinations along the front
-    "ftol 3, dlambda 0.04": {"ftol": 3, "dlambda": 0.04},
-    "ftol 0.3, dlambda 0.01": {"ftol": 0.3, "dlambda": 0.01},
-    "representative, ftol 3, dlambda 0.04": {"sample": "representative", "ftol": 3,
-                                             "dlambda": 0.04},
+    # combinations along the front, and the presets
+    "ftol 30, dlambda 0.04": {"ftol": 30, "dlambda": 0.04},
+    "preset accurate (ftol 1, dlambda 0.01)": {"accuracy": "accurate"},
+    "before issue 11 (ftol 1, cg quadratic, dmax 2, secant)": {
+        "ftol": 1, "linesearch": "quadratic", "dmax": 2.0, "predictor": "secant"},
+    "representative, ftol 30, dlambda 0.04": {"sample": "representative", "ftol": 30,
+                                              "dlambda": 0.04},
 }
 AT = (1.1, 1.2, 1.25)
 
@@ -74,17 +84,39 @@ def _cpu_seconds() -> float:
 
 
 def run_one(label: str, settings: dict[str, Any], direction: str, folder: Path,
-            repeat: int) -> dict[str, Any]:
-    """One setting: the run (best wall time of `repeat`) and its numbers."""
+            repeat: int, budget_s: float | None = None) -> dict[str, Any]:
+    """One setting: the run (best wall time of `repeat`) and its numbers.
+
+    budget_s : wall seconds after which the run is stopped (the plugin's stop request; the
+    table keeps its finished increments): a setting slower than the tight reference run is
+    dominated by it, so its curve past that point buys nothing. Its row has status
+    'over budget' and the errors where it reached.
+    """
     settings = dict(settings)
     nprocs = settings.pop("nprocs", 1)
     best = None
     for _ in range(repeat):
+        out = folder / label.replace(" ", "_").replace(",", "")
+        timer = None
+        if budget_s is not None and nprocs == 1:
+            timer = threading.Timer(budget_s, _plugin.request_stop)
+            timer.daemon = True
         t0 = time.perf_counter()
         c0 = _cpu_seconds()
-        res = stretch.run(direction, progress=False, nprocs=nprocs, final_dump=False,
-                          restart_every=0, out=str(folder / label.replace(" ", "_").replace(
-                              ",", "")), datadir=str(folder / "data"), **settings)
+        try:
+            if timer is not None:
+                timer.start()
+            res = stretch.run(direction, progress=False, nprocs=nprocs, final_dump=False,
+                              restart_every=0, out=str(out), datadir=str(folder / "data"),
+                              **settings)
+        except (runner.LammpsError, KeyboardInterrupt):
+            if timer is None or timer.is_alive() or not Path(f"{out}.dat").is_file():
+                raise                   # not our stop: a setting the scene refuses
+            res = stretch.load(out)     # stopped at the budget: the increments it finished
+            res.status = "over budget"
+        finally:
+            if timer is not None:
+                timer.cancel()
         wall = time.perf_counter() - t0
         cpu = _cpu_seconds() - c0
         if best is None or wall < best[1]:
@@ -96,11 +128,16 @@ def run_one(label: str, settings: dict[str, Any], direction: str, folder: Path,
             "iterations": int(res.iters.sum()),
             "wall_to_1.2_s": float(np.interp(1.2, res.lam[ok], res.wall_total[ok],
                                              right=np.nan)),
-            "wall_to_lock_s": float(res.wall_total[-1]), "wall_process_s": wall,
+            "wall_to_lock_s": (float(res.wall_total[-1]) if res.status != "over budget"
+                               else math.nan), "wall_process_s": wall,
             "cpu_s": cpu,
             "lock": float(res.lambda_lock),
             "sigma": {f"{a:g}": float(res.stress_at(a)) for a in AT},
             "J": {f"{a:g}": float(np.interp(a, res.lam, res.J)) for a in AT}, "out": res.out}
+
+
+def _seconds(t: float) -> str:
+    return f"{t:.1f} s" if math.isfinite(t) else "stopped (over budget)"
 
 
 def main() -> None:
@@ -118,6 +155,10 @@ def main() -> None:
                         help="time axis of the Pareto figure: CPU seconds (default: hardly "
                              "disturbed by other load; an MPI run counts every rank) or wall "
                              "seconds to the lock")
+    parser.add_argument("--budget", type=float, default=1.0,
+                        help="stop a setting's run after this many times the wall time of the "
+                             "reference run (it is dominated by the reference past that; its "
+                             "row says 'over budget'); 0: no limit")
     args = parser.parse_args()
     out = Path(args.out)
     folder = out.parent / f"{out.name}_runs"
@@ -137,8 +178,11 @@ def main() -> None:
         if label in done:
             continue
         print(f"{label}: {settings} ...", flush=True)
+        budget = None
+        if label != "reference" and args.budget > 0 and "reference" in done:
+            budget = args.budget * done["reference"]["wall_process_s"]
         try:
-            row = run_one(label, settings, args.direction, folder, args.repeat)
+            row = run_one(label, settings, args.direction, folder, args.repeat, budget)
         except runner.LammpsError as err:      # a setting the scene refuses: say so, go on
             print(f"  {err}", flush=True)
             with open(rows_path, "a") as f:
@@ -167,8 +211,8 @@ def main() -> None:
     for label, row, err in table:
         sig = " / ".join(f"{100 * err[f'sigma_{a:g}']:+.2f} %" for a in AT)
         lines.append(f"| {label} | {row['cells']} | {sig} | {err['J_1.2']:+.1e} | "
-                     f"{err['lock']:+.4f} | {row['wall_to_1.2_s']:.1f} s | "
-                     f"{row['wall_to_lock_s']:.1f} s | {row.get('cpu_s', math.nan):.1f} s | "
+                     f"{err['lock']:+.4f} | {_seconds(row['wall_to_1.2_s'])} | "
+                     f"{_seconds(row['wall_to_lock_s'])} | {row.get('cpu_s', math.nan):.1f} s | "
                      f"{row['iterations']} |")
     r = done["reference"]
     lines.append(f"| reference (ftol 0.01, dlambda 0.005) | {r['cells']} | sigma "

@@ -13,13 +13,15 @@ from tunica import decks, formats
 from tunica.scenes import stretch
 
 #: preset -> (ftol [nN], dlambda), as lib/accuracy.in documents them
-PRESETS = {"fast": (10.0, 0.02), "default": (1.0, 0.02), "accurate": (0.3, 0.01)}
+PRESETS = {"fast": (30.0, 0.02), "default": (10.0, 0.02), "accurate": (1.0, 0.01)}
 
 
 def _settings(out) -> tuple[float, float]:
     header = "\n".join(formats.read_table(f"{out}.dat").header)
     ftol = float(re.search(r"ftol (\S+) nN", header).group(1))
     dlambda = float(re.search(r"dlambda (\S+),", header).group(1))
+    # every preset: the force-only line search with small steps
+    assert "line forcezero dmax 0.5 " in header, header
     return ftol, dlambda
 
 
@@ -30,9 +32,10 @@ def test_accuracy_is_declared_by_every_stretch_deck():
         assert params["accuracy"].spec == "fast|default|accurate"
 
 
-@pytest.mark.parametrize("preset", ["fast", "accurate"])
+@pytest.mark.parametrize("preset", ["fast", "default", "accurate"])
 def test_preset_sets_tolerance_and_increment(tmp_path, preset):
-    res = stretch.run("axial", accuracy=preset, lambda_max=1.08, out=str(tmp_path / preset),
+    kw = {} if preset == "default" else {"accuracy": preset}   # default: no variable given
+    res = stretch.run("axial", **kw, lambda_max=1.08, out=str(tmp_path / preset),
                       datadir=str(tmp_path / "data"), final_dump=False, **SMALL)
     ftol, dlambda = PRESETS[preset]
     assert _settings(tmp_path / preset) == (ftol, dlambda)

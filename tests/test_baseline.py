@@ -11,12 +11,16 @@ from support import run_stretch_deck
 from tunica import formats
 
 FIXTURES = Path(__file__).parent / "fixtures" / "baseline"
-SMALL = dict(length=600, width=400, thickness=150)
-MEDIUM = dict(length=1200, width=800, thickness=320)
+#: the numerical settings the fixtures were made with (the defaults at c33be4f)
+AT_C33BE4F = dict(linesearch="quadratic", dmax=2.0, predictor="secant")
+SMALL = dict(length=600, width=400, thickness=150, **AT_C33BE4F)
+MEDIUM = dict(length=1200, width=800, thickness=320, **AT_C33BE4F)
 CASES = {
     "circ_small": ("circumferential", dict(SMALL, ftol=1e-3, lambda_max=1.2)),
     "axial_small": ("axial", dict(SMALL, ftol=1e-3, lambda_max=1.2)),
-    "jkr_small": ("circumferential", dict(SMALL, ftol=1e-2, lambda_max=1.4, model="jkr_sec41")),
+    # the JKR model file sets its own predictor (affine)
+    "jkr_small": ("circumferential", dict({k: v for k, v in SMALL.items() if k != "predictor"},
+                                          ftol=1e-2, lambda_max=1.4, model="jkr_sec41")),
     "circ_medium": ("circumferential", dict(MEDIUM, ftol=1e-3, lambda_max=1.3)),
     "axial_medium": ("axial", dict(MEDIUM, ftol=1e-3, lambda_max=1.3)),
 }

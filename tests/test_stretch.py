@@ -132,10 +132,16 @@ def test_axial(tmp, circ):
     assert circ.sigma[5] > ax.sigma[5]
 
 
-def test_affine_predictor_same_curve(tmp, circ):
-    aff = run_stretch_python(tmp, "circ_affine", predictor="affine", **SMALL, **TIGHT)
-    assert np.all(aff.converged == 1)
-    np.testing.assert_allclose(aff.sigma[1:], circ.sigma[1:], rtol=1e-5)
+@pytest.mark.parametrize("predictor", ["affine", "secant"])
+def test_predictors_same_curve(tmp, circ, predictor):
+    """the predictor only changes where the minimiser starts (circ: the default, quadratic),
+    not the equilibrium it finds; the quadratic one needs fewer iterations than affine"""
+    other = run_stretch_python(tmp, f"circ_{predictor}", predictor=predictor, **SMALL, **TIGHT)
+    assert np.all(other.converged == 1)
+    np.testing.assert_allclose(other.sigma[1:], circ.sigma[1:], rtol=1e-5)
+    assert "predictor quadratic" in " ".join(circ.header)
+    if predictor == "affine":
+        assert circ.iters[3:].sum() < other.iters[3:].sum()
 
 
 def test_stops_cleanly_when_locked(tmp):
