@@ -1,7 +1,10 @@
 """Time and memory against size and MPI ranks, and a plan past this machine (issue 11, part 4).
 
-Stretch runs (circumferential pull, Table 3, to lambda 1.1: five increments) of strips of the
-paper's width and thickness and four lengths (about 5k to 44k cells), on 1 and 2 ranks. From
+Stretch runs (circumferential pull, Table 3, default accuracy preset, to lambda 1.1: five
+increments) of strips of the paper's width and thickness and four lengths (about 5k to 44k
+cells), on 1 and 2 ranks; the paper-size strip once more, serially, to the lock, for how much
+dearer the increments near the lock are than the first five (the lock factor: CG iterations per
+increment over the whole stretch against those of increments 1-5). From
 each run's LAMMPS log (tunica.scaling.minimize_stats): force evaluations per increment, time
 per force evaluation, memory per rank. The cost model of tunica.scaling is fitted to them and
 predicts a whole coronary segment: the left anterior descending media, 30 mm long (about
@@ -25,18 +28,20 @@ from tunica import scaling
 from tunica.scenes import stretch
 
 LENGTHS = (1800.0, 3600.0, 7210.0, 14420.0)   # across the pull [um]
+PAPER_LENGTH = 7210.0
 WIDTH, THICKNESS = 2810.0, 320.0               # along the pull and radial [um] (Table 2)
 #: the left anterior descending media: 30 mm long, 350k cells (issue 11)
 LAD_CELLS, LAD_EXTENT = 350_000, 30_000.0
 INCREMENTS_TO_LOCK = 14
 
 
-def measure(length: float, ranks: int, folder: Path) -> dict:
+def measure(length: float, ranks: int, folder: Path, lambda_max: float = 1.1) -> dict:
     """One run; its cells, evaluations per increment, time per evaluation, memory."""
-    out = folder / f"L{length:g}_n{ranks}"
+    out = folder / (f"L{length:g}_n{ranks}" + ("" if lambda_max == 1.1 else "_lock"))
     res = stretch.run("circumferential", nprocs=ranks, length=length, width=WIDTH,
-                      thickness=THICKNESS, lambda_max=1.1, restart_every=0, final_dump=False,
-                      progress=False, out=str(out), datadir=str(folder / "data"))
+                      thickness=THICKNESS, lambda_max=lambda_max, restart_every=0,
+                      final_dump=False, progress=False, out=str(out),
+                      datadir=str(folder / "data"))
     stats = scaling.minimize_stats(f"{out}.log")
     relax, steps = stats[0], stats[1:]     # the relaxation, then one or more per increment
     evals = sum(s.evaluations for s in steps)
@@ -45,7 +50,9 @@ def measure(length: float, ranks: int, folder: Path) -> dict:
             "increments": int(len(res) - 1), "evaluations": evals,
             "evals_per_increment": evals / max(len(res) - 1, 1),
             "t_eval_s": loop / evals, "memory_mb": max(s.memory_mb for s in stats),
-            "relax_evaluations": relax.evaluations, "wall_s": float(res.wall_total[-1])}
+            "relax_evaluations": relax.evaluations, "wall_s": float(res.wall_total[-1]),
+            "iterations": [int(i) for i in res.iters], "lambda_max": lambda_max,
+            "status": res.status}
 
 
 def main() -> None:
@@ -58,19 +65,28 @@ def main() -> None:
     rows_path = Path(f"{out}.jsonl")
     rows = [json.loads(s) for s in rows_path.read_text().splitlines()] if rows_path.is_file() \
         else []
-    done = {(r["length"], r["ranks"]) for r in rows}
-    for length in LENGTHS:
-        for ranks in (1, 2):
-            if (length, ranks) in done:
-                continue
-            row = measure(length, ranks, folder)
-            print(f"L {length:g} um, {ranks} rank(s): {row['cells']} cells, "
-                  f"{row['evals_per_increment']:.0f} evaluations per increment, "
-                  f"{1e3 * row['t_eval_s']:.2f} ms per evaluation, {row['memory_mb']:.1f} MB "
-                  f"per rank", flush=True)
-            with open(rows_path, "a") as f:
-                f.write(json.dumps(row) + "\n")
-            rows.append(row)
+    done = {(r["length"], r["ranks"], r.get("lambda_max", 1.1)) for r in rows}
+    runs = [(length, ranks, 1.1) for length in LENGTHS for ranks in (1, 2)]
+    runs.append((PAPER_LENGTH, 1, 1.4))        # to the lock (it stops there)
+    for length, ranks, lambda_max in runs:
+        if (length, ranks, lambda_max) in done:
+            continue
+        row = measure(length, ranks, folder, lambda_max)
+        print(f"L {length:g} um, {ranks} rank(s): {row['cells']} cells, "
+              f"{row['evals_per_increment']:.0f} evaluations per increment, "
+              f"{1e3 * row['t_eval_s']:.2f} ms per evaluation, {row['memory_mb']:.1f} MB "
+              f"per rank", flush=True)
+        with open(rows_path, "a") as f:
+            f.write(json.dumps(row) + "\n")
+        rows.append(row)
+    lock_run = next(r for r in rows if r.get("lambda_max", 1.1) != 1.1)
+    rows = [r for r in rows if r.get("lambda_max", 1.1) == 1.1]
+    iters = np.array(lock_run["iterations"][1:], float)    # increments 1, 2, ...
+    lock_factor = float(iters.mean() / iters[:5].mean())
+    print(f"\nto the lock ({lock_run['status']}, {len(iters)} increments, "
+          f"{lock_run['wall_s']:.1f} s): {iters.sum():.0f} CG iterations, "
+          f"{iters.mean():.0f} per increment against {iters[:5].mean():.0f} in increments 1-5: "
+          f"lock factor {lock_factor:.2f}")
     col = {k: np.array([r[k] for r in rows], float)
            for k in ("cells", "ranks", "t_eval_s", "length", "evals_per_increment",
                      "memory_mb")}
@@ -78,12 +94,13 @@ def main() -> None:
     model = scaling.fit_cost_model(col["cells"], col["ranks"], col["t_eval_s"], extent,
                                    col["evals_per_increment"], col["memory_mb"])
     print("\n| cells | ranks | evaluations per increment | ms per evaluation (model) | "
-          "MB per rank (model) | speed-up 1 -> 2 ranks |")
+          "MB per rank (model) | speed-up 1 -> 2 ranks (per evaluation / whole run) |")
     print("|---|---|---|---|---|---|")
     by = {(r["length"], r["ranks"]): r for r in rows}
     for r in sorted(rows, key=lambda r: (r["cells"], r["ranks"])):
         one = by.get((r["length"], 1))
-        speed = f"{one['t_eval_s'] / r['t_eval_s']:.2f}" if r["ranks"] == 2 and one else ""
+        speed = (f"{one['t_eval_s'] / r['t_eval_s']:.2f} / {one['wall_s'] / r['wall_s']:.2f}"
+                 if r["ranks"] == 2 and one else "")
         print(f"| {r['cells']} | {r['ranks']} | {r['evals_per_increment']:.0f} | "
               f"{1e3 * r['t_eval_s']:.2f} ({1e3 * model.time_per_evaluation(r['cells'], r['ranks']):.2f})"
               f" | {r['memory_mb']:.1f} ({model.memory_per_rank(r['cells'], r['ranks']):.1f}) | "
@@ -91,9 +108,10 @@ def main() -> None:
     print(f"\nmodel: t_eval = {model.a:.3g} N/P + {model.b:.3g} (N/P)^(2/3) + {model.c:.3g} s; "
           f"evaluations per increment = {model.e:.3g} L^{model.q:.2f}; "
           f"memory = {model.m0:.1f} + {model.m1:.3g} N/P MB")
-    n_eval = model.evaluations_per_increment(LAD_EXTENT)
+    n_eval = model.evaluations_per_increment(LAD_EXTENT) * lock_factor
     print(f"\nLAD media, {LAD_CELLS} cells, {LAD_EXTENT / 1000:g} mm: {n_eval:.0f} evaluations "
-          f"per increment, {INCREMENTS_TO_LOCK} increments")
+          f"per increment (the fitted law at its extent x the lock factor), "
+          f"{INCREMENTS_TO_LOCK} increments")
     print("| ranks | cells per rank | s per evaluation | one increment | whole stretch | "
           "MB per rank |")
     print("|---|---|---|---|---|---|")
@@ -108,7 +126,8 @@ def main() -> None:
               f"{inc * INCREMENTS_TO_LOCK / 3600:.2f} h | "
               f"{model.memory_per_rank(LAD_CELLS, ranks):.0f} |")
     Path(f"{out}.json").write_text(json.dumps({"model": model.__dict__, "plan": plan,
-                                               "rows": rows}, indent=1))
+                                               "lock_factor": lock_factor, "rows": rows,
+                                               "lock_run": lock_run}, indent=1))
     print(f"wrote {out}.json")
 
 

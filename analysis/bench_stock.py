@@ -5,8 +5,9 @@ Both runs start from the same generated lattice (the paper sample by default: 7.
 serially (``--nprocs``):
 
 - main job: ``lmp -in inputs/stretch_circ.in`` with its defaults (pair tunica neohookean +
-  bond tunica/wlc, anisotropic; cg with the quadratic line search, ftol 1 nN as the largest
-  force component, secant predictor), until it stops at the lock (a bond at z = 0.95);
+  bond tunica/wlc, anisotropic; the default accuracy preset: cg with the forcezero line
+  search, dmax 0.5, ftol 10 nN as the largest force component; quadratic predictor), until it
+  stops at the lock (a bond at z = 0.95);
 - stock: ``analysis/stretch_stock.in`` (bond lepton: wormlike chain + Taylor neo-Hookean
   Hertz with one bond type per orientation class; pair lepton/sphere for new contacts; cg with
   the forcezero line search, dmax 1, ftol ``--stock-ftol`` 50 nN as the default 2-norm; the
