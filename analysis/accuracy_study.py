@@ -39,16 +39,17 @@ T3 = models.parameters("table3_wmlc_neohookean")
 SCALE_24 = (24 / 36) ** 3
 
 #: label -> deck variables changed from the defaults (the default accuracy preset: ftol 10 nN,
-#: dlambda 0.02, cg with the forcezero line search, dmax 0.5 um; quadratic predictor, exact
+#: dlambda 0.01, cg with the forcezero line search, dmax 0.5 um; quadratic predictor, exact
 #: neo-Hookean, paper sample, R 36 um, skin 10 um, 1 rank)
 SETTINGS: dict[str, dict[str, Any]] = {
     "default": {},
-    "ftol 30 (preset fast)": {"ftol": 30},
+    "ftol 30": {"ftol": 30},
     "ftol 3": {"ftol": 3},
-    "ftol 1": {"ftol": 1},
+    "ftol 1 (preset accurate)": {"accuracy": "accurate"},
     "ftol 0.3": {"ftol": 0.3},
+    "dlambda 0.02": {"dlambda": 0.02},
     "dlambda 0.04": {"dlambda": 0.04},
-    "dlambda 0.01": {"dlambda": 0.01},
+    "dlambda 0.005": {"dlambda": 0.005},
     "predictor secant": {"predictor": "secant"},
     "predictor affine": {"predictor": "affine"},
     "cg quadratic": {"linesearch": "quadratic"},
@@ -64,11 +65,12 @@ SETTINGS: dict[str, dict[str, Any]] = {
     "skin 5": {"skin": 5},
     "skin 20": {"skin": 20},
     "2 MPI ranks": {"nprocs": 2},
-    # combinations along the front, and the presets
+    # combinations along the front, the other preset, and the settings before issue 11
+    "preset fast (ftol 30, dlambda 0.02)": {"accuracy": "fast"},
     "ftol 30, dlambda 0.04": {"ftol": 30, "dlambda": 0.04},
-    "preset accurate (ftol 1, dlambda 0.01)": {"accuracy": "accurate"},
-    "before issue 11 (ftol 1, cg quadratic, dmax 2, secant)": {
-        "ftol": 1, "linesearch": "quadratic", "dmax": 2.0, "predictor": "secant"},
+    "before issue 11 (ftol 1, dlambda 0.02, cg quadratic, dmax 2, secant)": {
+        "ftol": 1, "dlambda": 0.02, "linesearch": "quadratic", "dmax": 2.0,
+        "predictor": "secant"},
     "representative, ftol 30, dlambda 0.04": {"sample": "representative", "ftol": 30,
                                               "dlambda": 0.04},
 }
@@ -123,6 +125,13 @@ def run_one(label: str, settings: dict[str, Any], direction: str, folder: Path,
             best = (res, wall, cpu)
     res, wall, cpu = best
     ok = res.converged == 1
+    if not ok.any():    # stopped before its first increment (over budget in the relaxation)
+        return {"label": label, "settings": {**settings, "nprocs": nprocs},
+                "status": res.status, "cells": res.cells, "increments": 0, "iterations": 0,
+                "wall_to_1.2_s": math.nan, "wall_to_lock_s": math.nan,
+                "wall_process_s": wall, "cpu_s": cpu, "lock": math.nan,
+                "sigma": {f"{a:g}": math.nan for a in AT},
+                "J": {f"{a:g}": math.nan for a in AT}, "out": res.out}
     return {"label": label, "settings": {**settings, "nprocs": nprocs}, "status": res.status,
             "cells": res.cells, "increments": int(len(res) - 1),
             "iterations": int(res.iters.sum()),
@@ -202,7 +211,11 @@ def main() -> None:
         if "error" in row:
             print(f"{label}: not run ({row['error']})")
             continue
-        err = stretch.accuracy_errors(stretch.load(row["out"]), ref, AT)
+        if row["increments"] == 0:      # no increment finished: nothing to compare
+            err = {k: math.nan for k in (*(f"{q}_{a:g}" for q in ("sigma", "J") for a in AT),
+                                        "lock", "sigma_max")}
+        else:
+            err = stretch.accuracy_errors(stretch.load(row["out"]), ref, AT)
         table.append((label, row, err))
     # the Markdown table of the README
     lines = ["| setting | cells | sigma error at 1.1 / 1.2 / 1.25 | J error at 1.2 | lock error "

@@ -13,7 +13,7 @@ from tunica import decks, formats
 from tunica.scenes import stretch
 
 #: preset -> (ftol [nN], dlambda), as lib/accuracy.in documents them
-PRESETS = {"fast": (30.0, 0.02), "default": (10.0, 0.02), "accurate": (1.0, 0.01)}
+PRESETS = {"fast": (30.0, 0.02), "default": (10.0, 0.01), "accurate": (1.0, 0.01)}
 
 
 def _settings(out) -> tuple[float, float]:

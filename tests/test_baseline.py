@@ -12,7 +12,7 @@ from tunica import formats
 
 FIXTURES = Path(__file__).parent / "fixtures" / "baseline"
 #: the numerical settings the fixtures were made with (the defaults at c33be4f)
-AT_C33BE4F = dict(linesearch="quadratic", dmax=2.0, predictor="secant")
+AT_C33BE4F = dict(linesearch="quadratic", dmax=2.0, predictor="secant", dlambda=0.02)
 SMALL = dict(length=600, width=400, thickness=150, **AT_C33BE4F)
 MEDIUM = dict(length=1200, width=800, thickness=320, **AT_C33BE4F)
 CASES = {

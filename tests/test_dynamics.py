@@ -143,6 +143,37 @@ def test_stiffness_rejects_bad_keyword(tmp):
         lmp.close()
 
 
+def test_stable_dt_from_the_row_bounds_and_masses(tmp, stiffness):
+    """`tunica stable_dt VAR COMPUTE` = 2 / sqrt(max_i rows_i / m_i), with the rows of the
+    compute (checked against numpy above) and each cell's mass; named errors for a missing
+    compute, a compute of another style, and one that no run has initialised yet"""
+    lmp = new_lmp()
+    try:
+        lmp.commands_string(strip_deck(tmp / "data", PERTURB))
+        lmp.commands_string("compute S all tunica/stiffness\ncompute K all ke\n"
+                            "thermo_style custom step pe c_S\nrun 0 post no")
+        lmp.command("tunica stable_dt dtlim S")
+        dt = lmp.extract_variable("dtlim")
+        mass = by_id(lmp, "rmass")
+    finally:
+        lmp.close()
+    rows = stiffness[1]
+    assert dt == pytest.approx(2.0 / np.sqrt(np.max(rows / mass)), rel=1e-12)
+    lmp = new_lmp()
+    try:
+        lmp.commands_string(strip_deck(tmp / "data"))
+        lmp.command("compute K all ke")
+        with pytest.raises(Exception, match="no compute with ID nope"):
+            lmp.command("tunica stable_dt v nope")
+        with pytest.raises(Exception, match="compute K is ke, not tunica/stiffness"):
+            lmp.command("tunica stable_dt v K")
+        lmp.command("compute S all tunica/stiffness")
+        with pytest.raises(Exception, match="compute tunica/stiffness S: no run since"):
+            lmp.command("tunica stable_dt v S")
+    finally:
+        lmp.close()
+
+
 # ------------------------------------------------------------------ the time-step limit
 EQUILIBRATE = """
 min_style cg

@@ -231,7 +231,7 @@ def test_resume_gives_the_uninterrupted_curve(tmp_path):
 
 
 def test_resume_goes_on_past_a_finished_run(tmp_path):
-    kw = dict(**SMALL, ftol=1e-3, datadir=str(tmp_path / "data"))
+    kw = dict(**SMALL, ftol=1e-3, dlambda=0.02, datadir=str(tmp_path / "data"))
     short = stretch.run(out=str(tmp_path / "x"), lambda_max=1.06, progress=False, **kw)
     longer = stretch.run(out=str(tmp_path / "x"), lambda_max=1.1, resume=True, progress=False,
                          **kw)

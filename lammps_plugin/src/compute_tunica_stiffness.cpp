@@ -12,6 +12,7 @@
 #include "update.h"
 
 #include <cmath>
+#include <limits>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -169,6 +170,26 @@ double ComputeTunicaStiffness::compute_scalar()
     if (rowbound[i] > local) local = rowbound[i];
   MPI_Allreduce(&local, &scalar, 1, MPI_DOUBLE, MPI_MAX, world);
   return scalar;
+}
+
+double ComputeTunicaStiffness::stable_timestep()
+{
+  // the occasional neighbour list exists once a run or minimize has initialised this compute
+  if (force->pair && !list)
+    error->all(FLERR, "compute tunica/stiffness {}: no run since it was defined (define it "
+                      "before the run or minimize whose configuration it measures)", id);
+  accumulate();
+  const double *rmass = atom->rmass, *mass = atom->mass;
+  const int *type = atom->type, *mask = atom->mask;
+  double local = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double m = rmass ? rmass[i] : mass[type[i]];
+    if (m > 0.0 && rowbound[i] / m > local) local = rowbound[i] / m;
+  }
+  double omega2 = 0.0;
+  MPI_Allreduce(&local, &omega2, 1, MPI_DOUBLE, MPI_MAX, world);
+  return omega2 > 0.0 ? 2.0 / std::sqrt(omega2) : std::numeric_limits<double>::infinity();
 }
 
 void ComputeTunicaStiffness::compute_peratom()

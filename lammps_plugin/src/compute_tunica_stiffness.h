@@ -33,6 +33,9 @@ class ComputeTunicaStiffness : public Compute {
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
+  // 2 / sqrt(max_i lambda_G,i / m_i): a time step below the stability limit of explicit
+  // (Verlet / symplectic Euler) integration for every mode, on the current configuration
+  double stable_timestep();
 
  private:
   double delta;           // relative step of the central difference

@@ -1,6 +1,7 @@
 #include "tunica_command.h"
 
 #include "comm.h"
+#include "compute_tunica_stiffness.h"
 #include "error.h"
 #include "fix_tunica_run.h"
 #include "domain.h"
@@ -110,7 +111,7 @@ void TunicaCommand::command(int narg, char **arg)
 {
   if (narg < 1)
     error->all(FLERR, "tunica: expected a sub-command (param, check, same, output, watch, "
-                      "interrupted, save or resume_table)");
+                      "interrupted, save, resume_table or stable_dt)");
   const std::string sub = arg[0];
   if (sub == "param")
     param(narg - 1, arg + 1);
@@ -128,9 +129,11 @@ void TunicaCommand::command(int narg, char **arg)
     save(narg - 1, arg + 1);
   else if (sub == "resume_table")
     resume_table(narg - 1, arg + 1);
+  else if (sub == "stable_dt")
+    stable_dt(narg - 1, arg + 1);
   else
     error->all(FLERR, "tunica: unknown sub-command '{}' (expected param, check, same, output, "
-                      "watch, interrupted, save or resume_table)", sub);
+                      "watch, interrupted, save, resume_table or stable_dt)", sub);
 }
 
 /* tunica param NAME DEFAULT KIND [SPEC] ["DOC"] */
@@ -229,6 +232,22 @@ void TunicaCommand::same(int narg, char **arg)
   if (narg != 3)
     error->all(FLERR, "tunica same: expected VAR A B (three words), got {} arguments", narg);
   input->variable->set(fmt::format("{} equal {}", arg[0], strcmp(arg[1], arg[2]) == 0 ? 1 : 0));
+}
+
+/* tunica stable_dt VAR COMPUTE */
+
+void TunicaCommand::stable_dt(int narg, char **arg)
+{
+  if (narg != 2) error->all(FLERR, "tunica stable_dt: expected VAR COMPUTE, got {} arguments", narg);
+  Compute *compute = modify->get_compute_by_id(arg[1]);
+  if (!compute) error->all(FLERR, "tunica stable_dt: no compute with ID {}", arg[1]);
+  auto *stiffness = dynamic_cast<ComputeTunicaStiffness *>(compute);
+  if (!stiffness)
+    error->all(FLERR, "tunica stable_dt: compute {} is {}, not tunica/stiffness", arg[1],
+               compute->style);
+  const double dt = stiffness->stable_timestep();
+  // a formula cannot read "inf": nothing stiff gives a time step no limit will ever reach
+  input->variable->set(fmt::format("{} equal {:.17g}", arg[0], std::isfinite(dt) ? dt : 1e300));
 }
 
 /* tunica output PREFIX */

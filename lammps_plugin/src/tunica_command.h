@@ -45,6 +45,15 @@
          Set the equal-style variable VAR to 1 if a stop was requested (SIGINT or SIGTERM to
          lmp, or the Python runner's Ctrl-C), else 0, on every rank alike.
 
+     tunica stable_dt VAR COMPUTE
+         Set the equal-style variable VAR to 2 / sqrt(max_i lambda_G,i / m_i) [time units]:
+         the stability limit of explicit (Verlet, symplectic Euler) integration on the current
+         configuration, every mode included, from the Gershgorin row bounds lambda_G,i of
+         COMPUTE (a compute tunica/stiffness defined before the last run or minimize) and the
+         masses; 1e300 when nothing is stiff. Between runs, where a compute referenced by a
+         variable would have to be current (the retries of protocols/minimize use it for
+         the time step of FIRE).
+
    The plugin also defines, when it is loaded, the index variable `tunica_inputs`: the folder
    of decks and include files that the decks use (see tunica_plugin.cpp). */
 
@@ -70,6 +79,7 @@ class TunicaCommand : public Command {
   void output(int, char **);
   void watch(int, char **);
   void interrupted(int, char **);
+  void stable_dt(int, char **);
   void save(int, char **);
   void resume_table(int, char **);
   std::string substituted(const char *);
