@@ -249,7 +249,10 @@ def main() -> None:
     png = Path(args.figures) / (f"accuracy_{args.direction}.png" if args.sample == "paper"
                                 else f"accuracy_{args.direction}_{args.sample}.png")
     png.parent.mkdir(parents=True, exist_ok=True)
-    ax.get_figure().savefig(png, dpi=150)
+    fig = ax.get_figure()
+    fig.set_size_inches(10.5, 5.0)
+    fig.subplots_adjust(left=0.08, right=0.52, bottom=0.11, top=0.92)
+    fig.savefig(png, dpi=150)
     front = plotting.pareto_front(cost, error)
     print("Pareto front: " + ", ".join(table[i][0] for i in front))
     print(f"wrote {out}.md, {png}, {rows_path}")

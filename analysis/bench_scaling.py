@@ -29,10 +29,12 @@ from tunica.scenes import stretch
 
 LENGTHS = (1800.0, 3600.0, 7210.0, 14420.0)   # across the pull [um]
 PAPER_LENGTH = 7210.0
+RANKS = (1, 2, 16, 64, 256)
+#: network latency per message of the plan [s]: an InfiniBand-class cluster (tunica.scaling)
+LATENCY_S = 5e-6
 WIDTH, THICKNESS = 2810.0, 320.0               # along the pull and radial [um] (Table 2)
 #: the left anterior descending media: 30 mm long, 350k cells (issue 11)
 LAD_CELLS, LAD_EXTENT = 350_000, 30_000.0
-INCREMENTS_TO_LOCK = 14
 
 
 def measure(length: float, ranks: int, folder: Path, lambda_max: float = 1.1) -> dict:
@@ -82,11 +84,14 @@ def main() -> None:
     lock_run = next(r for r in rows if r.get("lambda_max", 1.1) != 1.1)
     rows = [r for r in rows if r.get("lambda_max", 1.1) == 1.1]
     iters = np.array(lock_run["iterations"][1:], float)    # increments 1, 2, ...
-    lock_factor = float(iters.mean() / iters[:5].mean())
+    n_first = next(r["increments"] for r in rows
+                   if r["length"] == PAPER_LENGTH and r["ranks"] == 1)   # those to 1.1
+    lock_factor = float(iters.mean() / iters[:n_first].mean())
+    increments_to_lock = len(iters)
     print(f"\nto the lock ({lock_run['status']}, {len(iters)} increments, "
           f"{lock_run['wall_s']:.1f} s): {iters.sum():.0f} CG iterations, "
-          f"{iters.mean():.0f} per increment against {iters[:5].mean():.0f} in increments 1-5: "
-          f"lock factor {lock_factor:.2f}")
+          f"{iters.mean():.0f} per increment against {iters[:n_first].mean():.0f} in the "
+          f"{n_first} to lambda 1.1: lock factor {lock_factor:.2f}")
     col = {k: np.array([r[k] for r in rows], float)
            for k in ("cells", "ranks", "t_eval_s", "length", "evals_per_increment",
                      "memory_mb")}
@@ -111,22 +116,24 @@ def main() -> None:
     n_eval = model.evaluations_per_increment(LAD_EXTENT) * lock_factor
     print(f"\nLAD media, {LAD_CELLS} cells, {LAD_EXTENT / 1000:g} mm: {n_eval:.0f} evaluations "
           f"per increment (the fitted law at its extent x the lock factor), "
-          f"{INCREMENTS_TO_LOCK} increments")
-    print("| ranks | cells per rank | s per evaluation | one increment | whole stretch | "
-          "MB per rank |")
-    print("|---|---|---|---|---|---|")
+          f"{increments_to_lock} increments (the paper sample's to its lock)")
+    print(f"| ranks | cells per rank | ms per evaluation, compute | + network at "
+          f"{1e6 * LATENCY_S:g} us per message | one increment | whole stretch | MB per rank |")
+    print("|---|---|---|---|---|---|---|")
     plan = []
-    for ranks in (1, 2, 16, 64, 256):
+    for ranks in RANKS:
         t = model.time_per_evaluation(LAD_CELLS, ranks)
-        inc = t * n_eval
-        plan.append({"ranks": ranks, "t_eval_s": t, "increment_s": inc,
-                     "stretch_s": inc * INCREMENTS_TO_LOCK,
+        net = scaling.network_time(ranks, LATENCY_S)
+        inc = (t + net) * n_eval
+        plan.append({"ranks": ranks, "t_eval_s": t, "t_network_s": net, "increment_s": inc,
+                     "stretch_s": inc * increments_to_lock,
                      "memory_mb": model.memory_per_rank(LAD_CELLS, ranks)})
-        print(f"| {ranks} | {LAD_CELLS // ranks} | {t:.3g} | {inc / 60:.1f} min | "
-              f"{inc * INCREMENTS_TO_LOCK / 3600:.2f} h | "
+        print(f"| {ranks} | {LAD_CELLS // ranks} | {1e3 * t:.3g} | {1e3 * (t + net):.3g} | "
+              f"{inc:.3g} s | {inc * increments_to_lock / 60:.3g} min | "
               f"{model.memory_per_rank(LAD_CELLS, ranks):.0f} |")
     Path(f"{out}.json").write_text(json.dumps({"model": model.__dict__, "plan": plan,
-                                               "lock_factor": lock_factor, "rows": rows,
+                                               "lock_factor": lock_factor,
+                                               "latency_s": LATENCY_S, "rows": rows,
                                                "lock_run": lock_run}, indent=1))
     print(f"wrote {out}.json")
 

@@ -4,6 +4,7 @@ against synthetic data made from known coefficients."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from support import SMALL
 from tunica import scaling
@@ -33,3 +34,12 @@ def test_fit_recovers_known_coefficients():
     fit = scaling.fit_cost_model(cells, ranks, t, extent, ev, mem)
     for name in ("a", "b", "c", "e", "q", "m0", "m1"):
         assert np.isclose(getattr(fit, name), getattr(true, name), rtol=1e-6), name
+
+
+def test_network_time_closed_form():
+    assert scaling.network_time(1, 5e-6) == 0.0
+    # 2 exchanges x 6 neighbours + 3 all-reduces of log2(256) = 8 steps: 36 messages
+    assert np.isclose(scaling.network_time(256, 5e-6), 36 * 5e-6)
+    assert np.isclose(scaling.network_time(2, 1e-5), 15 * 1e-5)
+    with pytest.raises(ValueError, match="ranks = 0"):
+        scaling.network_time(0, 1e-6)

@@ -140,16 +140,24 @@ def pareto_front(cost: Sequence[float], error: Sequence[float]) -> np.ndarray:
 
 def plot_pareto(cost: Sequence[float], error: Sequence[float], labels: Sequence[str], ax=None,
                 xlabel: str = "wall time [s]", ylabel: str = "error"):
-    """Error against cost, log-log, every point labelled and the Pareto front joined."""
+    """Error against cost, log-log, the Pareto front joined. Every point carries its number
+    and a key to the right of the axes names it (labels written next to the points overlap
+    where many settings cost about the same); the key marks front points with *."""
     ax = _axes(ax)
     cost, error = np.asarray(cost, float), np.asarray(error, float)
     front = pareto_front(cost, error)
     ax.scatter(cost, error, s=14, color="0.5", zorder=2)
     ax.plot(cost[front], error[front], "-o", color="C3", ms=4, lw=1, zorder=3,
             label="Pareto front")
-    for x, y, text in zip(cost, error, labels):
-        if np.isfinite(x) and np.isfinite(y):
-            ax.annotate(text, (x, y), fontsize=6, xytext=(3, 2), textcoords="offset points")
+    key = []
+    for n, (x, y, text) in enumerate(zip(cost, error, labels), start=1):
+        shown = np.isfinite(x) and np.isfinite(y)
+        if shown:
+            ax.annotate(str(n), (x, y), fontsize=6, xytext=(2, 2), textcoords="offset points")
+        key.append(f"{n:2d}{'*' if n - 1 in front else ' '} {text}"
+                   + ("" if shown else " (not shown)"))
+    ax.text(1.03, 1.0, "\n".join(key), transform=ax.transAxes, va="top", ha="left",
+            fontsize=6, family="monospace")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel(xlabel)

@@ -12,11 +12,18 @@ The model (README "Past this machine"), for N cells on P ranks:
   ``L`` (the slowest mode of an elastic body of size L has an eigenvalue ~1/L^2, so CG needs up
   to ~sqrt(condition) ~ L iterations; measured, they grow more slowly): ``n_eval = e L^q``
   with e and q fitted;
-- memory per rank ``m = m0 + m1 N / P`` [MB].
+- memory per rank ``m = m0 + m1 N / P`` [MB];
+- on a cluster, what runs on one node cannot measure: the network. Every force evaluation
+  exchanges ghost positions and reverse forces with the neighbouring subdomains (up to 6 each
+  way for a 3-d decomposition) and CG reduces a few dot products over all ranks (a tree of
+  log2 P steps); each message costs a latency ``t_msg`` (about 2-5 us on InfiniBand, 30-100 us
+  on Ethernet): ``t_net = t_msg (2 * 6 + 3 log2 P)`` for P > 1 (:func:`network_time`). The data
+  volume (a few thousand ghost cells of 48 bytes) is negligible against the latency.
 """
 
 from __future__ import annotations
 
+import math
 import os
 import re
 from dataclasses import dataclass
@@ -86,6 +93,18 @@ class CostModel:
     def memory_per_rank(self, cells: float, ranks: int) -> float:
         """MB per rank."""
         return self.m0 + self.m1 * cells / ranks
+
+
+def network_time(ranks: int, latency_s: float, neighbours: int = 6,
+                 reductions: int = 3) -> float:
+    """Seconds of network latency per force evaluation on `ranks` ranks (module docstring):
+    a forward and a reverse exchange with `neighbours` subdomains and `reductions`
+    all-reduces of log2(ranks) steps, each message `latency_s`; 0 on one rank."""
+    if ranks < 1 or latency_s < 0:
+        raise ValueError(f"ranks = {ranks} must be >= 1 and latency_s = {latency_s} >= 0")
+    if ranks == 1:
+        return 0.0
+    return latency_s * (2 * neighbours + reductions * math.log2(ranks))
 
 
 def fit_cost_model(cells: np.ndarray, ranks: np.ndarray, t_eval: np.ndarray,
