@@ -9,7 +9,7 @@ lambda 1.2 and to the lock. A Pareto figure (largest sigma error against time) a
                                       [--sample paper|representative] [--cost cpu|wall]
                                       [--budget 1]
 
-Slow study (some 25 runs of the paper sample, ~35 minutes on an idle machine; a setting still
+Slow study (some 28 runs of the paper sample, ~25 minutes on an idle machine; a setting still
 running after the reference run's wall time (--budget) is stopped there: it is dominated by the
 reference). Each run's row is appended to <out>.jsonl as soon as it is done, and rows already there are not run again: an
 interrupted study started again goes on. Writes <figures>/accuracy_<direction>.png and <out>.md (the README's table).
@@ -159,7 +159,7 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=1, help="runs per setting, best time")
     parser.add_argument("--sample", default="paper", choices=("paper", "representative"),
                         help="sample of every run (representative: the periodic slice of the "
-                             "calibration, minutes instead of the paper sample's ~40)")
+                             "calibration, seconds instead of the paper sample's ~25 minutes)")
     parser.add_argument("--cost", default="cpu", choices=("cpu", "wall"),
                         help="time axis of the Pareto figure: CPU seconds (default: hardly "
                              "disturbed by other load; an MPI run counts every rank) or wall "

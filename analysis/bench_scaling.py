@@ -12,7 +12,7 @@ predicts a whole coronary segment: the left anterior descending media, 30 mm lon
 
     python analysis/bench_scaling.py [--out results/scaling]
 
-Benchmark (~15 minutes on 2 idle cores). Rows are written to <out>.jsonl as they come (a
+Benchmark (~2 minutes on 2 idle cores). Rows are written to <out>.jsonl as they come (a
 second call only adds the missing ones); prints the README's tables.
 """
 
