@@ -53,6 +53,9 @@ def measure(length: float, ranks: int, folder: Path, lambda_max: float = 1.1) ->
             "evals_per_increment": evals / max(len(res) - 1, 1),
             "t_eval_s": loop / evals, "memory_mb": max(s.memory_mb for s in stats),
             "relax_evaluations": relax.evaluations, "wall_s": float(res.wall_total[-1]),
+            # from the relaxed sample at k = 0: without the lattice generation (a serial run
+            # may have made the data file) and the relaxation
+            "stretch_wall_s": float(res.wall_total[-1] - res.wall_total[0]),
             "iterations": [int(i) for i in res.iters], "lambda_max": lambda_max,
             "status": res.status}
 
@@ -99,12 +102,13 @@ def main() -> None:
     model = scaling.fit_cost_model(col["cells"], col["ranks"], col["t_eval_s"], extent,
                                    col["evals_per_increment"], col["memory_mb"])
     print("\n| cells | ranks | evaluations per increment | ms per evaluation (model) | "
-          "MB per rank (model) | speed-up 1 -> 2 ranks (per evaluation / whole run) |")
+          "MB per rank (model) | speed-up 1 -> 2 ranks (per evaluation / the stretch) |")
     print("|---|---|---|---|---|---|")
     by = {(r["length"], r["ranks"]): r for r in rows}
     for r in sorted(rows, key=lambda r: (r["cells"], r["ranks"])):
         one = by.get((r["length"], 1))
-        speed = (f"{one['t_eval_s'] / r['t_eval_s']:.2f} / {one['wall_s'] / r['wall_s']:.2f}"
+        speed = (f"{one['t_eval_s'] / r['t_eval_s']:.2f} / "
+                 f"{one['stretch_wall_s'] / r['stretch_wall_s']:.2f}"
                  if r["ranks"] == 2 and one else "")
         print(f"| {r['cells']} | {r['ranks']} | {r['evals_per_increment']:.0f} | "
               f"{1e3 * r['t_eval_s']:.2f} ({1e3 * model.time_per_evaluation(r['cells'], r['ranks']):.2f})"

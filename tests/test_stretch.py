@@ -265,3 +265,22 @@ def test_installed_decks_equal_the_checkout():
         rel = path.relative_to(INPUTS)
         assert (installed / rel).read_text() == path.read_text(), rel
     assert inputs_dir() == INPUTS  # the tests use the checkout's (TUNICA_INPUTS)
+
+
+def test_every_fire_retry_starts_below_the_stability_limit(tmp):
+    """ftol out of reach and 30 iterations per minimize: the relaxation uses all 1 + 3 tries,
+    the retries with FIRE, and then stops with its ERROR; each FIRE try starts from
+    min(timestep, limit / 10) with the limit of that try's configuration (FIRE leaves its grown
+    step behind, so try 3 must not start from where try 2 ended)"""
+    import re
+
+    from tunica import runner
+
+    with pytest.raises(runner.LammpsError, match="relaxation did not reach fmax"):
+        run_stretch_python(tmp, "fire_retries", **SMALL, ftol=1e-9, maxiter=30)
+    log = (tmp / "fire_retries.log").read_text()
+    starts = re.findall(r"minimize retry: FIRE from time step (\S+) \(stability limit (\S+) / 10",
+                        log)
+    assert len(starts) == 3                       # tries 2, 3 and 4
+    for dt, limit in starts:
+        assert float(dt) == pytest.approx(min(0.05, float(limit) / 10), rel=1e-12)
