@@ -124,25 +124,19 @@ def run_one(label: str, settings: dict[str, Any], direction: str, folder: Path,
         if best is None or wall < best[1]:
             best = (res, wall, cpu)
     res, wall, cpu = best
-    ok = res.converged == 1
-    if not ok.any():    # stopped before its first increment (over budget in the relaxation)
-        return {"label": label, "settings": {**settings, "nprocs": nprocs},
-                "status": res.status, "cells": res.cells, "increments": 0, "iterations": 0,
-                "wall_to_1.2_s": math.nan, "wall_to_lock_s": math.nan,
-                "wall_process_s": wall, "cpu_s": cpu, "lock": math.nan,
-                "sigma": {f"{a:g}": math.nan for a in AT},
-                "J": {f"{a:g}": math.nan for a in AT}, "out": res.out}
+    ok = res.converged == 1     # none: stopped over budget before its first increment
     return {"label": label, "settings": {**settings, "nprocs": nprocs}, "status": res.status,
-            "cells": res.cells, "increments": int(len(res) - 1),
+            "cells": res.cells, "increments": max(len(res) - 1, 0),
             "iterations": int(res.iters.sum()),
-            "wall_to_1.2_s": float(np.interp(1.2, res.lam[ok], res.wall_total[ok],
-                                             right=np.nan)),
+            "wall_to_1.2_s": (float(np.interp(1.2, res.lam[ok], res.wall_total[ok],
+                                              right=np.nan)) if ok.any() else math.nan),
             "wall_to_lock_s": (float(res.wall_total[-1]) if res.status != "over budget"
                                else math.nan), "wall_process_s": wall,
             "cpu_s": cpu,
             "lock": float(res.lambda_lock),
             "sigma": {f"{a:g}": float(res.stress_at(a)) for a in AT},
-            "J": {f"{a:g}": float(np.interp(a, res.lam, res.J)) for a in AT}, "out": res.out}
+            "J": {f"{a:g}": (float(np.interp(a, res.lam, res.J)) if len(res) else math.nan)
+                  for a in AT}, "out": res.out}
 
 
 def _seconds(t: float) -> str:
@@ -211,11 +205,7 @@ def main() -> None:
         if "error" in row:
             print(f"{label}: not run ({row['error']})")
             continue
-        if row["increments"] == 0:      # no increment finished: nothing to compare
-            err = {k: math.nan for k in (*(f"{q}_{a:g}" for q in ("sigma", "J") for a in AT),
-                                        "lock", "sigma_max")}
-        else:
-            err = stretch.accuracy_errors(stretch.load(row["out"]), ref, AT)
+        err = stretch.accuracy_errors(stretch.load(row["out"]), ref, AT)
         table.append((label, row, err))
     # the Markdown table of the README
     lines = ["| setting | cells | sigma error at 1.1 / 1.2 / 1.25 | J error at 1.2 | lock error "

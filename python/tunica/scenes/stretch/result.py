@@ -124,7 +124,12 @@ class StretchResult:
 
     def stress_at(self, lam: float | np.ndarray) -> float | np.ndarray:
         """sigma [kPa] at stretch `lam`, linearly interpolated (nan outside the curve)."""
-        return np.interp(lam, self.lam, self.sigma, left=np.nan, right=np.nan)
+        return _on_curve(lam, self.lam, self.sigma)
+
+    def volume_ratio_at(self, lam: float | np.ndarray) -> float | np.ndarray:
+        """J = lambda_c lambda_x lambda_r at stretch `lam`, linearly interpolated (nan outside
+        the curve)."""
+        return _on_curve(lam, self.lam, self.J)
 
     def lambda_at_z(self, z: float) -> float:
         """Stretch at which the most stretched bond first reaches z = x / lmax (linear
@@ -189,6 +194,14 @@ class StretchResult:
                 w.writerow([_csv_value(col[i]) for col in d.values()])
 
 
+def _on_curve(x: float | np.ndarray, xp: np.ndarray, fp: np.ndarray) -> float | np.ndarray:
+    """np.interp, nan outside the curve and everywhere on a curve without rows (a run stopped
+    before its first increment)."""
+    if len(xp) == 0:
+        return np.full(np.shape(x), np.nan) if np.ndim(x) else math.nan
+    return np.interp(x, xp, fp, left=np.nan, right=np.nan)
+
+
 def accuracy_errors(result: StretchResult, reference: StretchResult,
                     at: tuple[float, ...] = (1.1, 1.2, 1.25)) -> dict[str, float]:
     """How far a curve is from a (tighter) reference run of the same scene.
@@ -202,9 +215,7 @@ def accuracy_errors(result: StretchResult, reference: StretchResult,
     for a in at:
         s, r = result.stress_at(a), reference.stress_at(a)
         out[f"sigma_{a:g}"] = float(s / r - 1.0)
-        j = np.interp(a, result.lam, result.J, left=np.nan, right=np.nan)
-        jr = np.interp(a, reference.lam, reference.J, left=np.nan, right=np.nan)
-        out[f"J_{a:g}"] = float(j - jr)
+        out[f"J_{a:g}"] = float(result.volume_ratio_at(a) - reference.volume_ratio_at(a))
     out["lock"] = float(result.lambda_lock - reference.lambda_lock)
     errs = [abs(out[f"sigma_{a:g}"]) for a in at]
     out["sigma_max"] = float(max(errs)) if all(map(math.isfinite, errs)) else math.nan
