@@ -21,14 +21,13 @@ import argparse
 import json
 import math
 import resource
-import threading
 import time
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from tunica import _plugin, models, plotting, runner
+from tunica import models, plotting, runner
 from tunica.scenes import stretch
 
 #: the tight reference: ftol 0.01 nN, increments of 0.005, the minimiser settings of the
@@ -89,7 +88,7 @@ def run_one(label: str, settings: dict[str, Any], direction: str, folder: Path,
             repeat: int, budget_s: float | None = None) -> dict[str, Any]:
     """One setting: the run (best wall time of `repeat`) and its numbers.
 
-    budget_s : wall seconds after which the run is stopped (the plugin's stop request; the
+    budget_s : wall seconds after which the run is stopped (`timeout` of the runner; the
     table keeps its finished increments): a setting slower than the tight reference run is
     dominated by it, so its curve past that point buys nothing. Its row has status
     'over budget' and the errors where it reached.
@@ -99,26 +98,17 @@ def run_one(label: str, settings: dict[str, Any], direction: str, folder: Path,
     best = None
     for _ in range(repeat):
         out = folder / label.replace(" ", "_").replace(",", "")
-        timer = None
-        if budget_s is not None and nprocs == 1:
-            timer = threading.Timer(budget_s, _plugin.request_stop)
-            timer.daemon = True
         t0 = time.perf_counter()
         c0 = _cpu_seconds()
         try:
-            if timer is not None:
-                timer.start()
             res = stretch.run(direction, progress=False, nprocs=nprocs, final_dump=False,
                               restart_every=0, out=str(out), datadir=str(folder / "data"),
-                              **settings)
-        except (runner.LammpsError, KeyboardInterrupt):
-            if timer is None or timer.is_alive() or not Path(f"{out}.dat").is_file():
-                raise                   # not our stop: a setting the scene refuses
+                              timeout=budget_s, **settings)
+        except runner.LammpsError as err:
+            if not err.error.startswith("ERROR: timeout after"):
+                raise                   # a setting the scene refuses
             res = stretch.load(out)     # stopped at the budget: the increments it finished
             res.status = "over budget"
-        finally:
-            if timer is not None:
-                timer.cancel()
         wall = time.perf_counter() - t0
         cpu = _cpu_seconds() - c0
         if best is None or wall < best[1]:

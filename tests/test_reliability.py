@@ -213,6 +213,22 @@ def test_signals_stop_the_simulation(tmp_path, how):
     assert not (tmp_path / "t.lock").exists()
 
 
+@pytest.mark.parametrize("in_process", [True, False], ids=["in process", "subprocess"])
+def test_timeout_stops_the_run_and_keeps_its_table(tmp_path, in_process):
+    """runner timeout (what the accuracy study's budget uses): the run is stopped as by
+    Ctrl-C, in this process or as a subprocess; LammpsError names the timeout, the table
+    ends with the status the deck wrote, and the output lock is released"""
+    t0 = time.monotonic()
+    with pytest.raises(runner.LammpsError, match=r"timeout after 3 s"):
+        stretch.run(out=str(tmp_path / "t"), progress=False, in_process=in_process,
+                    timeout=3, datadir=str(tmp_path / "data"), length=2400, width=1600,
+                    thickness=320, ftol=1e-4, dlambda=0.002)   # ~45 s unstopped
+    assert time.monotonic() - t0 < 60
+    res = stretch.load(tmp_path / "t")
+    assert res.status == "interrupted"
+    assert not (tmp_path / "t.lock").exists()
+
+
 # ------------------------------------------------------------------ 5. resume
 def test_resume_gives_the_uninterrupted_curve(tmp_path):
     kw = dict(**MEDIUM, ftol=1e-3, lambda_max=1.2, datadir=str(tmp_path / "data"))

@@ -163,14 +163,15 @@ def tool_commands(values: Mapping[str, str], declared: Iterable[str]) -> dict[st
 def run_scene(deck: Path, deck_variables: Mapping[str, Any], *,
               progress_prefixes: tuple[str, ...] = (), nprocs: int = 1,
               progress: bool | Callable[[str], None] = True, in_process: bool | None = None,
-              lmp: Any = None, cwd: str | os.PathLike | None = None) -> DeckRun:
+              lmp: Any = None, cwd: str | os.PathLike | None = None,
+              timeout: float | None = None) -> DeckRun:
     """Run a scene's deck the way every scene package does: check `deck_variables` against
     the deck's declarations (ValueError naming a bad one), fill in the tool commands it
     declares (:data:`TOOL_COMMANDS`), show progress, run (:func:`run_deck`), and return the
     run with its output prefix resolved against `cwd`.
 
     progress : True prints the lines starting with one of `progress_prefixes`; a callable gets
-    every line; False is silent.
+    every line; False is silent. timeout: see :func:`run_deck`.
     """
     params = decks.deck_params(deck, model=deck_variables.get("model"))
     values = tool_commands(decks.check_variables(params, dict(deck_variables), deck.name),
@@ -182,7 +183,7 @@ def run_scene(deck: Path, deck_variables: Mapping[str, Any], *,
 
     on_line = progress if callable(progress) else (show if progress else None)
     done = run_deck(deck, values, nprocs=nprocs, in_process=in_process, lmp=lmp,
-                    on_line=on_line, cwd=cwd)
+                    on_line=on_line, cwd=cwd, timeout=timeout)
     if done.output is None:
         raise RuntimeError(f"{deck.name} did not announce its output prefix")
     if cwd is not None and not done.output.is_absolute():
@@ -216,7 +217,9 @@ def run_deck(deck: str | os.PathLike, variables: Mapping[str, Any] | None = None
         A fresh LAMMPS instance (no box yet) with the plugin loaded, for an in-process run;
         default a new one (``tunica.lammps()``), closed at the end.
     timeout : float, optional
-        Seconds after which a subprocess is stopped (LammpsError).
+        Seconds after which the run is stopped, as a Ctrl-C would stop it (in process: the
+        plugin's stop request; a subprocess: SIGTERM): the deck writes its status line and
+        keeps what it finished; then LammpsError "ERROR: timeout after <timeout> s".
 
     Raises
     ------
@@ -245,7 +248,7 @@ def run_deck(deck: str | os.PathLike, variables: Mapping[str, Any] | None = None
     t0 = time.perf_counter()
     try:
         if in_process:
-            _run_in_process(deck, values, lmp, seen)
+            _run_in_process(deck, values, lmp, seen, timeout)
         else:
             _run_subprocess(deck, values, nprocs, cwd, seen, timeout)
     except LammpsError as err:
@@ -308,7 +311,7 @@ class _FileTail(threading.Thread):
 
 
 def _run_in_process(deck: Path, values: dict[str, str], lmp: Any,
-                    seen: Callable[[str], None]) -> None:
+                    seen: Callable[[str], None], timeout: float | None = None) -> None:
     """Run the deck in a worker thread, so that Ctrl-C reaches this (main) thread while LAMMPS
     runs: it asks the plugin to stop the run at its next step (the deck then writes its status
     line and ends), waits for that, and raises KeyboardInterrupt."""
@@ -346,12 +349,16 @@ def _run_in_process(deck: Path, values: dict[str, str], lmp: Any,
         _plugin.clear_stop()
         worker = threading.Thread(target=work, name="tunica-lammps", daemon=True)
         worker.start()
-        interrupted = False
+        interrupted = timed_out = False
+        deadline = None if timeout is None else time.monotonic() + timeout
         # an Event, not Thread.join(): a KeyboardInterrupt inside join() can leave the thread
         # marked as stopped while it still runs (CPython)
         while not done.is_set():
             try:
                 done.wait(0.1)
+                if deadline is not None and not timed_out and time.monotonic() > deadline:
+                    timed_out = True
+                    _plugin.request_stop()
             except KeyboardInterrupt:
                 if interrupted:
                     raise
@@ -361,6 +368,8 @@ def _run_in_process(deck: Path, values: dict[str, str], lmp: Any,
                       "waiting)", file=sys.stderr, flush=True)
     if interrupted:
         raise KeyboardInterrupt(f"{deck.name} was interrupted; what it finished is kept")
+    if timed_out:
+        raise LammpsError(f"ERROR: timeout after {timeout} s", deck)
     if "error" in outcome:
         raise LammpsError(str(outcome["error"]), deck) from None
 

@@ -52,7 +52,8 @@ def variables(direction: str = "circumferential", model: str | None = None,
 
 def run(direction: str = "circumferential", *, nprocs: int = 1,
         progress: bool | Callable[[str], None] = True, inputs: str | os.PathLike | None = None,
-        in_process: bool | None = None, lmp: Any = None, **deck_variables: Any) -> StretchResult:
+        in_process: bool | None = None, lmp: Any = None, timeout: float | None = None,
+        **deck_variables: Any) -> StretchResult:
     """Run a stretch test and return its curve.
 
     Parameters
@@ -66,8 +67,9 @@ def run(direction: str = "circumferential", *, nprocs: int = 1,
         callable gets every line LAMMPS prints instead; False: silent.
     inputs : path, optional
         The folder of the decks (default :func:`tunica.inputs_dir`).
-    in_process, lmp
-        See :func:`tunica.runner.run_deck`.
+    in_process, lmp, timeout
+        See :func:`tunica.runner.run_deck` (timeout [s]: the run is stopped as by Ctrl-C, its
+        table keeps the finished increments, then LammpsError).
     **deck_variables
         Deck variables, e.g. ``length=600, ftol=0.5, model="jkr_sec41", out="results/c"``.
 
@@ -80,7 +82,8 @@ def run(direction: str = "circumferential", *, nprocs: int = 1,
     """
     done = runner.run_scene(deck(direction, inputs), deck_variables,
                             progress_prefixes=PROGRESS_PREFIXES, nprocs=nprocs,
-                            progress=progress, in_process=in_process, lmp=lmp)
+                            progress=progress, in_process=in_process, lmp=lmp,
+                            timeout=timeout)
     result = load(done.output)
     if progress is True:
         print(f"  {direction}: {result.status}, {len(result)} increments, {done.wall:.1f} s, "
